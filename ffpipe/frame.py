@@ -1,0 +1,107 @@
+"""What a back end is asked to draw: one fully bound frame. Both back ends take a Frame and return RGBA8.
+
+Everything here is resolved data (arrays, typed states, IR programs), so a back end needs no effect file,
+no scene logic and no other back end.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from .ir.module import Pass, SamplerState
+
+
+@dataclass
+class Geometry:
+    """An indexed triangle list; `attributes` maps canonical semantics (POSITION0, NORMAL0, TEXCOORD0,
+    COLOR0, ...) to float32 arrays of shape (V, n); `indices` is int32 (T, 3)."""
+
+    attributes: dict[str, np.ndarray]
+    indices: np.ndarray
+
+
+@dataclass
+class TextureImage:
+    """RGBA8 texels exactly as uploaded: `levels[0]` is (H, W, 4) uint8, row 0 the top of the image;
+    further levels are the box-filtered mip chain (present only when a sampler asks for mipmaps)."""
+
+    levels: list[np.ndarray]
+
+    @property
+    def width(self) -> int:
+        return self.levels[0].shape[1]
+
+    @property
+    def height(self) -> int:
+        return self.levels[0].shape[0]
+
+
+@dataclass
+class BoundSampler:
+    """A program's sampler variable bound to an image (None: nothing bound, reads give (0, 0, 0, 1))."""
+
+    image: TextureImage | None
+    state: SamplerState
+
+
+@dataclass
+class DrawPass:
+    """One pass with every uniform and sampler of its programs given a value.
+
+    `uniforms` maps uniform variable names to float32 arrays of the variable's HLSL shape (matrices
+    row-major, D3DXMATRIX convention); `samplers` maps sampler variable names to bound samplers.
+    """
+
+    pass_: Pass
+    uniforms: dict[str, np.ndarray]
+    samplers: dict[str, BoundSampler]
+
+
+PIXEL_CENTER_MODES = ("d3d9", "gl")
+
+
+@dataclass
+class Frame:
+    """Passes drawn in order over one geometry into one RGBA8 target with a depth buffer (cleared to 1)."""
+
+    size: tuple[int, int]  # (width, height)
+    geometry: Geometry
+    passes: list[DrawPass]
+    clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    pixel_center: str = "d3d9"
+
+    @property
+    def width(self) -> int:
+        return self.size[0]
+
+    @property
+    def height(self) -> int:
+        return self.size[1]
+
+
+def half_pixel_offset(frame: Frame) -> tuple[np.float32, np.float32]:
+    """Clip-space offset per unit w that moves D3D9 pixel centres onto GL's: (+1/W, -1/H), or zero.
+
+    Both back ends add `offset * w` to clip x and y with this float32 value (spec.md section 1).
+    """
+    if frame.pixel_center == "gl":
+        return np.float32(0.0), np.float32(0.0)
+    return np.float32(1.0) / np.float32(frame.width), np.float32(-1.0) / np.float32(frame.height)
+
+
+@dataclass
+class Timings:
+    """Seconds spent per part of the last frame (the interpreter fills vertex/raster/fragment)."""
+
+    parts: dict[str, float] = field(default_factory=dict)
+
+
+class Backend(Protocol):
+    """A renderer: `render` returns (H, W, 4) uint8 with row 0 the top of the screen."""
+
+    name: str
+
+    def render(self, frame: Frame) -> np.ndarray: ...

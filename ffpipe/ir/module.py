@@ -1,0 +1,158 @@
+"""The effect-level IR: parameters, textures, samplers, techniques and passes with their states.
+
+The front end fills `Pass.states` and the programs it compiles; `ffp.lower_pass` then derives the typed
+`render` state, the `samplers` bindings, the internal `constants` and (for PixelShader = NULL) the fragment
+program, so back ends read only typed fields.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..diagnostics import Source, Span
+from .nodes import Program
+from .types import Type
+
+
+@dataclass(frozen=True)
+class ParamRef:
+    """A state value or binding that names an effect parameter (`<p>`, `(p)` or a bare `p`)."""
+
+    name: str
+    span: Span | None = None
+
+
+@dataclass
+class Parameter:
+    """A uniform. `value` is the initializer as float numbers (row-major), or None."""
+
+    name: str
+    type: Type
+    semantic: str | None = None
+    annotations: dict[str, object] = field(default_factory=dict)
+    value: tuple[float, ...] | None = None
+    span: Span | None = None
+
+
+@dataclass
+class TextureDecl:
+    """A texture parameter: an image file (`resource`, relative to the effect) or a texture shader (`function`)."""
+
+    name: str
+    resource: str | None = None
+    function: Program | None = None
+    width: int = 256
+    height: int = 256
+    annotations: dict[str, object] = field(default_factory=dict)
+    span: Span | None = None
+
+
+@dataclass
+class SamplerState:
+    """Typed sampler state with D3D9 defaults (enum numbers from ffp.states)."""
+
+    min_filter: int = 1
+    mag_filter: int = 1
+    mip_filter: int = 0
+    address_u: int = 1
+    address_v: int = 1
+    address_w: int = 1
+    border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    mip_lod_bias: float = 0.0
+    max_mip_level: int = 0
+    max_anisotropy: int = 1
+
+
+@dataclass
+class SamplerDecl:
+    """`sampler S = sampler_state { Texture = <T>; ... };` as written (state name -> value)."""
+
+    name: str
+    texture: str | None = None
+    states: dict[str, StateValue] = field(default_factory=dict)
+    span: Span | None = None
+
+
+@dataclass
+class SamplerBinding:
+    """What a sampler variable of a program reads: a texture (by TextureDecl name) through a state."""
+
+    texture: str | None
+    state: SamplerState
+    span: Span | None = None
+
+
+@dataclass
+class StateValue:
+    """One resolved state assignment.
+
+    `value` is an int (enum/flags, combined with |), bool, float, a tuple of floats (colour as RGBA in [0, 1],
+    matrix row-major), a ParamRef, a Program (`compile ...`), a SamplerDecl (inline `sampler_state`), or None
+    for NULL.
+    """
+
+    value: object
+    span: Span | None = None
+
+
+@dataclass
+class RenderState:
+    """What the output merger and rasterizer need, typed (enum numbers from ffp.states)."""
+
+    cull_mode: int = 3
+    z_enable: bool = True
+    z_write: bool = True
+    z_func: int = 4
+    alpha_blend: bool = False
+    src_blend: int = 2
+    dest_blend: int = 1
+    blend_op: int = 1
+    blend_factor: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    color_write: int = 0xF
+
+
+@dataclass
+class Pass:
+    name: str
+    states: dict[tuple[str, int | None], StateValue] = field(default_factory=dict)
+    vertex: Program | None = None
+    fragment: Program | None = None
+    render: RenderState = field(default_factory=RenderState)
+    samplers: dict[str, SamplerBinding] = field(default_factory=dict)
+    constants: dict[str, tuple[float, ...] | ParamRef] = field(default_factory=dict)
+    annotations: dict[str, object] = field(default_factory=dict)
+    span: Span | None = None
+
+    def state(self, name: str, index: int | None = None) -> StateValue | None:
+        """The assignment to a state (canonical name from ffp.states), or None when the pass leaves it."""
+        return self.states.get((name, index))
+
+
+@dataclass
+class Technique:
+    name: str
+    passes: list[Pass] = field(default_factory=list)
+    annotations: dict[str, object] = field(default_factory=dict)
+    span: Span | None = None
+
+
+@dataclass
+class Effect:
+    source: Source
+    parameters: dict[str, Parameter] = field(default_factory=dict)
+    textures: dict[str, TextureDecl] = field(default_factory=dict)
+    samplers: dict[str, SamplerDecl] = field(default_factory=dict)
+    techniques: list[Technique] = field(default_factory=list)
+
+    @property
+    def path(self) -> str:
+        return self.source.path
+
+    def technique(self, name: str | None) -> Technique:
+        """By name (case-sensitive), or the first when name is None; KeyError when absent."""
+        if name is None:
+            return self.techniques[0]
+        for t in self.techniques:
+            if t.name == name:
+                return t
+        raise KeyError(name)

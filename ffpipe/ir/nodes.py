@@ -1,0 +1,255 @@
+"""IR expressions, statements and programs: the one language both back ends execute.
+
+A `Program` is straight-line structured code (assignments, if/else, discard) over variables; functions
+are inlined and structs flattened by the front end, so back ends never see either. Every expression
+carries its result type. Values follow HLSL semantics: matrices are row-major `M[row][col]`, `mul(v, M)`
+is a row vector times a matrix, and binary operators work per component (one operand may be a scalar of
+the same base type, which is broadcast).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..diagnostics import Span
+from .types import BOOL, FLOAT4, Type
+
+# Variable kinds.
+INPUT, OUTPUT, LOCAL, UNIFORM, SAMPLER = "input", "output", "local", "uniform", "sampler"
+
+
+@dataclass(eq=False)
+class Var:
+    """A named storage location. Identity matters: two Vars with one name are two variables.
+
+    `semantic` (canonical form, see `canonical_semantic`) links program inputs/outputs across stages and to
+    mesh attributes; a uniform's `name` is the effect parameter (or internal constant) it reads; a sampler's
+    `name` is the key into `Pass.samplers`.
+    """
+
+    name: str
+    type: Type
+    kind: str
+    semantic: str | None = None
+    span: Span | None = None
+
+    def __repr__(self) -> str:
+        sem = f" : {self.semantic}" if self.semantic else ""
+        return f"<{self.kind} {self.type} {self.name}{sem}>"
+
+
+class Expr:
+    """Base of every expression; `type` is the result type."""
+
+    type: Type
+
+
+@dataclass(eq=False)
+class Const(Expr):
+    """A literal; `value` holds `type.size` numbers, row-major for matrices."""
+
+    type: Type
+    value: tuple[float, ...]
+
+
+@dataclass(eq=False)
+class Ref(Expr):
+    """Read a variable."""
+
+    var: Var
+
+    @property
+    def type(self) -> Type:  # type: ignore[override]
+        return self.var.type
+
+
+@dataclass(eq=False)
+class Swizzle(Expr):
+    """Pick components of a vector or scalar by index (0..3), e.g. `.zyx` is (2, 1, 0)."""
+
+    base: Expr
+    comps: tuple[int, ...]
+    type: Type
+
+
+@dataclass(eq=False)
+class Index(Expr):
+    """A constant index: a matrix row (`M[1]` is a vector) or a vector component."""
+
+    base: Expr
+    index: int
+    type: Type
+
+
+@dataclass(eq=False)
+class Unary(Expr):
+    """`-x` (op '-') or logical not (op '!')."""
+
+    op: str
+    operand: Expr
+    type: Type
+
+
+BINARY_OPS = ("+", "-", "*", "/", "<", "<=", ">", ">=", "==", "!=", "&&", "||")
+COMPARISONS = ("<", "<=", ">", ">=", "==", "!=")
+
+
+@dataclass(eq=False)
+class Binary(Expr):
+    """Per-component arithmetic, comparison or logic; comparisons and logic give bool of the operand shape."""
+
+    op: str
+    left: Expr
+    right: Expr
+    type: Type
+
+
+# Intrinsics a Call may name; the front end checks argument types, back ends implement each one.
+INTRINSICS = (
+    "mul", "dot", "cross", "normalize", "length", "distance", "max", "min", "clamp", "saturate", "lerp",
+    "pow", "exp", "exp2", "log", "log2", "sqrt", "rsqrt", "abs", "reflect", "sin", "cos", "tan", "frac",
+    "floor", "ceil", "step", "smoothstep", "sign", "fmod", "transpose", "any", "all",
+)
+
+
+@dataclass(eq=False)
+class Call(Expr):
+    """An intrinsic from INTRINSICS. `mul` follows HLSL: mul(vector, matrix) is a row vector times M."""
+
+    func: str
+    args: tuple[Expr, ...]
+    type: Type
+
+
+@dataclass(eq=False)
+class Construct(Expr):
+    """`float4(a.xyz, 1)`: the components of `args` in order fill the result (row-major for matrices)."""
+
+    type: Type
+    args: tuple[Expr, ...]
+
+
+@dataclass(eq=False)
+class Convert(Expr):
+    """Change base type and/or shrink: vector to its first n components, matrix to its upper-left block,
+    scalar to a vector/matrix filled with it, int/bool to float and back."""
+
+    operand: Expr
+    type: Type
+
+
+@dataclass(eq=False)
+class Select(Expr):
+    """`cond ? a : b` per component; `cond` is bool, scalar or of the result's shape."""
+
+    cond: Expr
+    if_true: Expr
+    if_false: Expr
+
+    @property
+    def type(self) -> Type:  # type: ignore[override]
+        return self.if_true.type
+
+
+SAMPLE_MODES = ("plain", "proj", "bias", "lod")
+
+
+@dataclass(eq=False)
+class Sample(Expr):
+    """A 2D texture read through a sampler variable; result float4 RGBA in [0, 1].
+
+    mode 'plain': coord is float2 (u, v); 'proj': float4, sample at (x/w, y/w); 'bias' / 'lod': float4 with the
+    LOD bias / explicit level in w. (u, v) = (0, 0) is the top-left of the stored image.
+    """
+
+    sampler: Var
+    coord: Expr
+    mode: str = "plain"
+    type: Type = FLOAT4
+
+
+class Stmt:
+    """Base of every statement."""
+
+    span: Span | None
+
+
+@dataclass(eq=False)
+class Assign(Stmt):
+    """`target = value`, or with `mask` (component indices) `target.xz = value`; value has the masked shape."""
+
+    target: Var
+    value: Expr
+    mask: tuple[int, ...] | None = None
+    span: Span | None = None
+
+
+@dataclass(eq=False)
+class If(Stmt):
+    """Structured branch on a scalar bool."""
+
+    cond: Expr
+    then_body: list[Stmt]
+    else_body: list[Stmt] = field(default_factory=list)
+    span: Span | None = None
+
+
+@dataclass(eq=False)
+class Discard(Stmt):
+    """Kill the fragment where `cond` (scalar bool) holds; only in fragment programs."""
+
+    cond: Expr
+    span: Span | None = None
+
+
+@dataclass(eq=False)
+class Comment(Stmt):
+    """Provenance for readers of generated code ("stage 0: ColorOp = MODULATE4X"); no effect on values."""
+
+    text: str
+    span: Span | None = None
+
+
+VERTEX, FRAGMENT, TEXTURE = "vertex", "fragment", "texture"
+
+
+@dataclass(eq=False)
+class Program:
+    """One executable stage.
+
+    vertex: inputs are mesh attributes by semantic, outputs include POSITION0 (D3D clip space, z in [0, w]).
+    fragment: inputs are interpolated vertex outputs by semantic (COLOR0 diffuse, COLOR1 specular,
+    TEXCOORDn, FOG0), output COLOR0 (float4, before the output merger).
+    texture: a texture shader evaluated per texel; inputs POSITION0 (uv) and PSIZE0 (texel size), output COLOR0.
+    """
+
+    stage: str
+    name: str
+    inputs: list[Var] = field(default_factory=list)
+    outputs: list[Var] = field(default_factory=list)
+    uniforms: list[Var] = field(default_factory=list)
+    samplers: list[Var] = field(default_factory=list)
+    locals: list[Var] = field(default_factory=list)
+    body: list[Stmt] = field(default_factory=list)
+    span: Span | None = None
+
+    def input(self, semantic: str) -> Var | None:
+        return next((v for v in self.inputs if v.semantic == semantic), None)
+
+    def output(self, semantic: str) -> Var | None:
+        return next((v for v in self.outputs if v.semantic == semantic), None)
+
+
+TRUE = Const(BOOL, (1.0,))
+
+_SEMANTIC_ALIASES = {"SV_POSITION": "POSITION", "SV_TARGET": "COLOR", "VPOS": "VPOS", "DIFFUSE": "COLOR",
+                     "SPECULAR": "COLOR1"}
+
+
+def canonical_semantic(text: str) -> str:
+    """Upper case with an explicit index: `position` -> POSITION0, `TexCoord3` -> TEXCOORD3, SV_Target -> COLOR0."""
+    s = text.strip().upper()
+    s = _SEMANTIC_ALIASES.get(s, s)
+    stem = s.rstrip("0123456789")
+    index = s[len(stem):] or "0"
+    return f"{stem}{int(index)}"
