@@ -12,7 +12,7 @@ class Source:
     """The text of one input file, kept so that any message can quote its line."""
 
     path: str
-    text: str
+    text: str = field(repr=False)
 
     def line_text(self, line: int) -> str:
         lines = self.text.splitlines()

@@ -82,14 +82,23 @@ class Frame:
         return self.size[1]
 
 
-def half_pixel_offset(frame: Frame) -> tuple[np.float32, np.float32]:
-    """Clip-space offset per unit w that moves D3D9 pixel centres onto GL's: (+1/W, -1/H), or zero.
+# D3D9 owns top edges that pass through pixel centres, GL (llvmpipe) owns bottom ones, and the y flip between
+# the two windows swaps them. Moving y down by one subpixel (1/256 px) less than half a pixel gives such
+# edges the D3D9 owner (a full-screen quad covers row 0); left edges own in both, so x moves by exactly half.
+_Y_SHIFT_PIXELS = 0.5 - 1.0 / 256.0
 
-    Both back ends add `offset * w` to clip x and y with this float32 value (spec.md section 1).
+
+def half_pixel_offset(frame: Frame) -> tuple[np.float32, np.float32]:
+    """Clip-space offset per unit w that moves D3D9 pixel centres onto GL's, or zero in "gl" mode.
+
+    x moves right by half a pixel (+1/W in clip units) and y (up in GL) by -(127/256) px; both back ends
+    add `offset * w` to clip x and y with these float32 values (spec.md section 1).
     """
     if frame.pixel_center == "gl":
         return np.float32(0.0), np.float32(0.0)
-    return np.float32(1.0) / np.float32(frame.width), np.float32(-1.0) / np.float32(frame.height)
+    ox = np.float32(1.0) / np.float32(frame.width)
+    oy = np.float32(-2.0 * _Y_SHIFT_PIXELS) / np.float32(frame.height)
+    return ox, oy
 
 
 @dataclass

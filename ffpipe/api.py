@@ -1,0 +1,200 @@
+"""The public operations behind the CLI: compile, render, verify, bench. Each takes a loaded Effect."""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .diagnostics import UsageError
+from .frame import Backend, Frame
+from .ir.module import Effect, Pass, Technique
+
+BACKENDS = ("gpu", "interp")
+TARGETS = ("glsl330", "glsl300es")
+# A second clear colour unlikely to be drawn: pixels equal to the clear colour in both renders are uncovered.
+PROBE_CLEAR = (1.0, 0.0, 1.0, 0.0)
+DEFAULT_THRESHOLD = 4
+THRESHOLD_REASON = ("bilinear filtering of RGBA8 texels differs by up to 1 LSB between implementations and "
+                    "MODULATE4X scales that by 4 (spec.md section 6)")
+RASTERIZER_MODEL = ("integer edge functions, 8 subpixel bits, round-half-even snapping, left/bottom owning "
+                    "edges (llvmpipe's rule, spec.md section 5)")
+
+
+@dataclass
+class RenderOptions:
+    """Everything that picks and binds what is drawn (the CLI's shared render options)."""
+
+    technique: str | None = None
+    pass_name: str | None = None
+    mesh: str = "torus"
+    size: tuple[int, int] = (512, 512)
+    sets: dict[str, str] = field(default_factory=dict)
+    textures: dict[str, str] = field(default_factory=dict)
+    pixel_center: str = "d3d9"
+    clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    time: float = 0.0
+
+
+def technique_label(effect: Effect, technique: Technique) -> str:
+    return technique.name or f"technique{effect.techniques.index(technique)}"
+
+
+def pass_label(technique: Technique, pass_: Pass) -> str:
+    return pass_.name or f"pass{technique.passes.index(pass_)}"
+
+
+def select(effect: Effect, technique: str | None, pass_name: str | None) -> Iterator[tuple[Technique, list[Pass]]]:
+    """The techniques (one, or all) and their passes (one, or all) a command works on."""
+    if not effect.techniques:
+        raise UsageError(f"{effect.path} defines no technique")
+    names = [technique_label(effect, t) for t in effect.techniques]
+    if technique is not None and technique not in names:
+        raise UsageError(f"no technique '{technique}' in {effect.path}; it has: {', '.join(names)}")
+    for tech, name in zip(effect.techniques, names, strict=True):
+        if technique is not None and name != technique:
+            continue
+        passes = tech.passes
+        if pass_name is not None:
+            passes = [p for p in tech.passes if pass_label(tech, p) == pass_name]
+            if not passes:
+                have = ", ".join(pass_label(tech, p) for p in tech.passes)
+                raise UsageError(f"technique '{name}' has no pass '{pass_name}'; it has: {have}")
+        yield tech, passes
+
+
+def compile_effect(effect: Effect, out_dir: str | Path, *, technique: str | None = None,
+                   pass_name: str | None = None, target: str = "glsl330") -> list[Path]:
+    """Write `<effect>.<technique>.<pass>.vert/.frag` for each selected pass; return the paths written."""
+    from .back.glsl import emit_pass
+
+    out = Path(out_dir)
+    stem = Path(effect.path).stem
+    shaders: list[tuple[Path, str]] = []
+    for tech, passes in select(effect, technique, pass_name):
+        for p in passes:
+            glsl = emit_pass(p, target)
+            base = out / f"{stem}.{technique_label(effect, tech)}.{pass_label(tech, p)}"
+            shaders += [(base.with_name(base.name + ".vert"), glsl.vertex),
+                        (base.with_name(base.name + ".frag"), glsl.fragment)]
+    out.mkdir(parents=True, exist_ok=True)
+    for path, text in shaders:
+        path.write_text(text)
+    return [path for path, _ in shaders]
+
+
+_backends: dict[str, Backend] = {}
+
+
+def backend(name: str) -> Backend:
+    """One back end instance per process (the GPU one owns the GL context); imported lazily."""
+    if name not in BACKENDS:
+        raise UsageError(f"unknown back end '{name}'; choose one of: {', '.join(BACKENDS)}")
+    if name not in _backends:
+        if name == "gpu":
+            from .gpu import GpuBackend
+
+            _backends[name] = GpuBackend()
+        else:
+            from .raster import InterpBackend
+
+            _backends[name] = InterpBackend()
+    return _backends[name]
+
+
+def build(effect: Effect, options: RenderOptions, technique: Technique, passes: list[Pass]) -> Frame:
+    from .scene.frame_builder import build_frame
+
+    return build_frame(effect, technique, options.mesh, options.size, options.sets, options.textures,
+                       pixel_center=options.pixel_center, clear_color=options.clear_color, time=options.time,
+                       base_dir=Path.cwd(), passes=passes)
+
+
+def render(effect: Effect, options: RenderOptions, backend_name: str = "gpu") -> np.ndarray:
+    """The image of one technique (the first unless options.technique names one), (H, W, 4) uint8."""
+    tech, passes = next(select(effect, options.technique, options.pass_name))
+    return backend(backend_name).render(build(effect, options, tech, passes))
+
+
+@dataclass
+class VerifyResult:
+    technique: str
+    passes: list[str]
+    comparison: object
+    gpu: np.ndarray
+    interp: np.ndarray
+    meta: dict
+
+
+def _coverage(image: np.ndarray, probe: np.ndarray, clear: np.ndarray) -> np.ndarray:
+    from .verify.compare import coverage_from_two_clears
+
+    return coverage_from_two_clears(image, probe, clear, _bytes(PROBE_CLEAR))
+
+
+def _bytes(color: tuple[float, ...]) -> np.ndarray:
+    return np.round(np.clip(np.asarray(color, np.float64), 0, 1) * 255).astype(np.uint8)
+
+
+def verify(effect: Effect, options: RenderOptions, threshold: int | None = None) -> list[VerifyResult]:
+    """Render every selected technique on both back ends and compare them (spec.md section 6).
+
+    Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
+    exactly; neither back end ever stands in for the other.
+    """
+    from .verify.compare import compare_images
+
+    gpu, interp = backend("gpu"), backend("interp")
+    renderer = getattr(gpu, "renderer", "unknown")
+    exact = "llvmpipe" in renderer.lower()
+    results = []
+    for tech, passes in select(effect, options.technique, options.pass_name):
+        frame = build(effect, options, tech, passes)
+        probe = replace(frame, clear_color=PROBE_CLEAR)
+        images = {b.name: (b.render(frame), b.render(probe)) for b in (gpu, interp)}
+        clear = _bytes(options.clear_color)
+        cov = {name: _coverage(img, img_probe, clear) for name, (img, img_probe) in images.items()}
+        comparison = compare_images(images["gpu"][0], images["interp"][0],
+                                    threshold=DEFAULT_THRESHOLD if threshold is None else threshold,
+                                    coverage_gpu=cov["gpu"], coverage_interp=cov["interp"],
+                                    exact_coverage=exact,
+                                    threshold_reason=THRESHOLD_REASON if threshold is None else
+                                    "set with --threshold")
+        meta = {"effect": str(effect.path), "technique": technique_label(effect, tech),
+                "passes": [pass_label(tech, p) for p in passes], "renderer": renderer,
+                "rasterizer_model": RASTERIZER_MODEL, "pixel_center": options.pixel_center,
+                "mesh": options.mesh}
+        results.append(VerifyResult(meta["technique"], meta["passes"], comparison,
+                                    images["gpu"][0], images["interp"][0], meta))
+    return results
+
+
+def bench(effect: Effect, options: RenderOptions, frames: int = 5) -> dict:
+    """Median frame times of both back ends after one warm-up frame, and the interpreter's parts."""
+    tech, passes = next(select(effect, options.technique, options.pass_name))
+    frame = build(effect, options, tech, passes)
+    result: dict = {"effect": str(effect.path), "technique": technique_label(effect, tech),
+                    "size": list(options.size), "mesh": options.mesh, "frames": frames,
+                    "triangles": int(len(frame.geometry.indices))}
+    for name in BACKENDS:
+        b = backend(name)
+        b.render(frame)
+        times, parts = [], []
+        for _ in range(frames):
+            start = time.perf_counter()
+            b.render(frame)
+            times.append(time.perf_counter() - start)
+            parts.append(dict(getattr(b, "timings", {}) or {}))
+        result[f"{name}_frame_ms"] = round(statistics.median(times) * 1000, 3)
+        if name == "interp":
+            keys = parts[0].keys() if parts else ()
+            result["interp_parts_ms"] = {k: round(statistics.median(p[k] for p in parts) * 1000, 3)
+                                         for k in keys}
+        else:
+            result["renderer"] = getattr(b, "renderer", "unknown")
+    result["ratio"] = round(result["interp_frame_ms"] / max(result["gpu_frame_ms"], 1e-9), 2)
+    return result

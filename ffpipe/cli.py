@@ -1,0 +1,256 @@
+"""The `ffpipe` command: argument parsing and printing only; the work is in ffpipe.api and ffpipe.demo."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from . import api
+from .diagnostics import Diagnostics, FfpipeError, UsageError
+from .frame import PIXEL_CENTER_MODES
+
+EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_ENV = 0, 1, 2, 3
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT such as 512x512, got '{text}'") from None
+    if not (1 <= w <= 8192 and 1 <= h <= 8192):
+        raise argparse.ArgumentTypeError(f"size {w}x{h} is outside 1..8192")
+    return w, h
+
+
+def _pairs(items: list[str], flag: str) -> dict[str, str]:
+    out = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name:
+            raise UsageError(f"{flag} expects NAME=VALUE, got '{item}'")
+        out[name.strip()] = value.strip()
+    return out
+
+
+def _color(text: str) -> tuple[float, float, float, float]:
+    from .scene.values import parse_d3dcolor
+
+    return parse_d3dcolor(text)
+
+
+def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512") -> None:
+    p.add_argument("effect", help="effect file (.fx or .yaml)")
+    p.add_argument("--technique", "-t", help="technique name (default: the first; verify: all)")
+    p.add_argument("--pass", dest="pass_name", help="draw only this pass")
+    p.add_argument("--mesh", default="torus", help="quad | sphere | torus | a mesh file (OBJ, PLY, glTF, STL)")
+    p.add_argument("--size", type=_size, default=_size(default_size), help="WIDTHxHEIGHT")
+    p.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a parameter: a comma list, 16 numbers for a matrix, or a D3DCOLOR 0xAARRGGBB")
+    p.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=FILE",
+                   help="bind an image file to a texture parameter")
+    p.add_argument("--pixel-center", choices=PIXEL_CENTER_MODES, default="d3d9",
+                   help="d3d9: move pixel centres as Direct3D 9 does (default); gl: leave GL's")
+    p.add_argument("--clear", type=_color, default=(0.0, 0.0, 0.0, 1.0), metavar="0xAARRGGBB",
+                   help="clear colour (default opaque black)")
+    p.add_argument("--strict", action="store_true", help="treat warnings as errors")
+
+
+def _options(args: argparse.Namespace) -> api.RenderOptions:
+    return api.RenderOptions(technique=args.technique, pass_name=args.pass_name, mesh=args.mesh,
+                             size=args.size, sets=_pairs(args.sets, "--set"),
+                             textures=_pairs(args.textures, "--texture"), pixel_center=args.pixel_center,
+                             clear_color=args.clear)
+
+
+def _load(args: argparse.Namespace, diag: Diagnostics):
+    from .load import load
+
+    return load(args.effect, diagnostics=diag)
+
+
+def _save_png(image, path: Path) -> None:
+    from .imageio import save_png
+
+    save_png(image, path)
+
+
+def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
+    effect = _load(args, diag)
+    paths = api.compile_effect(effect, args.output, technique=args.technique, pass_name=args.pass_name,
+                               target=args.target)
+    for path in paths:
+        print(path)
+    return EXIT_OK
+
+
+def cmd_render(args: argparse.Namespace, diag: Diagnostics) -> int:
+    effect = _load(args, diag)
+    image = api.render(effect, _options(args), args.backend)
+    _save_png(image, Path(args.output))
+    print(args.output)
+    return EXIT_OK
+
+
+def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
+    from .verify.report import summary_text, write_report
+
+    effect = _load(args, diag)
+    results = api.verify(effect, _options(args), args.threshold)
+    for r in results:
+        if args.report:
+            folder = Path(args.report) if len(results) == 1 else Path(args.report) / r.technique
+            write_report(folder, r.comparison, r.gpu, r.interp, r.meta)
+    if args.json:
+        docs = [{**r.meta, **r.comparison.to_dict()} for r in results]
+        print(json.dumps(docs[0] if len(docs) == 1 else {"results": docs,
+                                                          "verdict": _overall(results)}, indent=2))
+    else:
+        for r in results:
+            print(summary_text(r.comparison, r.meta))
+    return EXIT_FAIL if _overall(results) == "fail" else EXIT_OK
+
+
+def _overall(results: list[api.VerifyResult]) -> str:
+    verdicts = [r.comparison.verdict for r in results]
+    for v in ("fail", "quality_warning"):
+        if v in verdicts:
+            return v
+    return "pass"
+
+
+def cmd_compare(args: argparse.Namespace, diag: Diagnostics) -> int:
+    from .imageio import load_png
+    from .verify.compare import compare_images
+    from .verify.report import summary_text, write_report
+
+    a, b = load_png(Path(args.a)), load_png(Path(args.b))
+    if a.shape != b.shape:
+        raise UsageError(f"the images differ in size: {args.a} is {a.shape[1]}x{a.shape[0]}, "
+                         f"{args.b} is {b.shape[1]}x{b.shape[0]}")
+    if args.background:
+        background = _color(args.background)
+    elif np.array_equal(a[0, 0], b[0, 0]):
+        background = tuple(float(c) / 255 for c in a[0, 0])  # the corner both images agree on
+    else:
+        background = None
+    comparison = compare_images(a, b, threshold=args.threshold or api.DEFAULT_THRESHOLD,
+                                background=background, exact_coverage=False,
+                                threshold_reason="set with --threshold" if args.threshold else
+                                api.THRESHOLD_REASON)
+    meta = {"a": args.a, "b": args.b, "renderer": "images given by the user",
+            "labels": [Path(args.a).name, Path(args.b).name]}
+    if args.report:
+        write_report(Path(args.report), comparison, a, b, meta)
+    if args.json:
+        print(json.dumps({**meta, **comparison.to_dict()}, indent=2))
+    else:
+        print(summary_text(comparison, meta))
+    return EXIT_FAIL if comparison.verdict == "fail" else EXIT_OK
+
+
+def cmd_bench(args: argparse.Namespace, diag: Diagnostics) -> int:
+    effect = _load(args, diag)
+    result = api.bench(effect, _options(args), frames=args.frames)
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.get("interp_parts_ms", {}).items())
+        print(f"{result['effect']} [{result['technique']}] {result['size'][0]}x{result['size'][1]}, "
+              f"{result['triangles']} triangles, median of {result['frames']} frames")
+        print(f"  gpu    {result['gpu_frame_ms']:9.2f} ms  ({result['renderer']})")
+        print(f"  interp {result['interp_frame_ms']:9.2f} ms  ({parts})")
+        print(f"  ratio  {result['ratio']:9.2f}x")
+    return EXIT_OK
+
+
+def cmd_demo(args: argparse.Namespace, diag: Diagnostics) -> int:
+    from .demo import run_demo
+
+    for path in run_demo(Path(args.output), backend_name=args.backend, size=args.size, mesh=args.mesh,
+                         diagnostics=diag):
+        print(path)
+    return EXIT_OK
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="ffpipe", description=(
+        "Direct3D 9 effects and fixed-function texture stages, compiled to GLSL and checked against a "
+        "NumPy reference renderer."))
+    sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("demo", help="reproduce the anisotropic-velvet figures (and their verify report)")
+    p.add_argument("-o", "--output", default="out/demo", help="output folder (default out/demo)")
+    p.add_argument("--backend", choices=api.BACKENDS, default="gpu")
+    p.add_argument("--size", type=_size, default=_size("512x512"))
+    p.add_argument("--mesh", default="torus")
+    p.set_defaults(run=cmd_demo)
+
+    p = sub.add_parser("compile", help="write the GLSL of each pass")
+    p.add_argument("effect")
+    p.add_argument("--technique", "-t")
+    p.add_argument("--pass", dest="pass_name")
+    p.add_argument("--target", choices=api.TARGETS, default="glsl330")
+    p.add_argument("-o", "--output", default=".", help="output folder")
+    p.add_argument("--strict", action="store_true")
+    p.set_defaults(run=cmd_compile)
+
+    p = sub.add_parser("render", help="render an effect to a PNG")
+    _add_render_options(p)
+    p.add_argument("--backend", choices=api.BACKENDS, default="gpu")
+    p.add_argument("-o", "--output", default="out.png")
+    p.set_defaults(run=cmd_render)
+
+    p = sub.add_parser("verify", help="render on both back ends and compare")
+    _add_render_options(p)
+    p.add_argument("--report", metavar="DIR", help="write gpu.png, interp.png, error_mask.png, compare.png, "
+                   "report.json")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--threshold", type=int, metavar="LSB", help=f"largest |diff| that passes "
+                   f"(default {api.DEFAULT_THRESHOLD})")
+    p.set_defaults(run=cmd_verify)
+
+    p = sub.add_parser("compare", help="compare two images with the verify report")
+    p.add_argument("a")
+    p.add_argument("b")
+    p.add_argument("--report", metavar="DIR")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--threshold", type=int, metavar="LSB")
+    p.add_argument("--background", metavar="0xAARRGGBB",
+                   help="background colour, to tell covered pixels (default: the corner pixel if both agree)")
+    p.add_argument("--strict", action="store_true")
+    p.set_defaults(run=cmd_compare)
+
+    p = sub.add_parser("bench", help="time one frame on each back end")
+    _add_render_options(p)
+    p.add_argument("--frames", type=int, default=5)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_bench)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    diag = Diagnostics(strict=getattr(args, "strict", False))
+    try:
+        code = args.run(args, diag)
+    except FfpipeError as err:
+        _print_warnings(diag)
+        print(err.render(), file=sys.stderr)
+        return err.exit_code
+    except KeyboardInterrupt:
+        return 130
+    _print_warnings(diag)
+    return code
+
+
+def _print_warnings(diag: Diagnostics) -> None:
+    for w in diag.warnings:
+        print(w, file=sys.stderr)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,30 @@
+"""The typed output-merger and rasterizer state of a pass (RenderState) from its render states."""
+
+from __future__ import annotations
+
+from ..ir.module import ParamRef, RenderState
+from .read import PassStates
+
+
+def lower_render_state(states: PassStates) -> RenderState:
+    """Defaults come from states.py; a state naming a parameter reads the parameter's initializer."""
+    z_enable = states.integer("ZEnable")
+    if z_enable == 2:
+        states.diagnostics.warn("ZEnable = USEW: ffpipe uses a z-buffer (w-buffering is not emulated)",
+                                states.span("ZEnable"))
+    blend_factor = states.color_or_ref("BlendFactor")
+    if isinstance(blend_factor, ParamRef):
+        blend_factor = states.parameter_value(blend_factor, "BlendFactor")
+        blend_factor = tuple(float(v) for v in (tuple(blend_factor) + (0.0, 0.0, 0.0, 1.0))[:4])
+    return RenderState(
+        cull_mode=states.integer("CullMode"),
+        z_enable=z_enable != 0,
+        z_write=states.boolean("ZWriteEnable"),
+        z_func=states.integer("ZFunc"),
+        alpha_blend=states.boolean("AlphaBlendEnable"),
+        src_blend=states.integer("SrcBlend"),
+        dest_blend=states.integer("DestBlend"),
+        blend_op=states.integer("BlendOp"),
+        blend_factor=tuple(blend_factor),  # type: ignore[arg-type]
+        color_write=states.integer("ColorWriteEnable") & 0xF,
+    )

@@ -1,0 +1,452 @@
+"""Lower the texture-stage chain of a pass (PixelShader = NULL) into an IR fragment program.
+
+As Mesa lowers GL texenv state: the stage states are data (chain.py), each op emits its formula from the
+table in ops.py, and the result is an ordinary program that no back end knows came from stages. Internal
+uniforms (`ffp_tfactor`, `ffp_constant{n}`, ...) carry the state values, so one program serves every value of
+them; their values go into the pass's constants.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ..diagnostics import EffectError
+from ..ir.module import ParamRef
+from ..ir.nodes import (
+    FRAGMENT,
+    INPUT,
+    LOCAL,
+    OUTPUT,
+    SAMPLER,
+    TRUE,
+    UNIFORM,
+    Assign,
+    Comment,
+    Discard,
+    Expr,
+    Program,
+    Sample,
+    Stmt,
+    Swizzle,
+    Var,
+)
+from ..ir.types import FLOAT, FLOAT4, FLOAT4X4, SAMPLER2D, Type, mat, vec
+from . import build as b
+from . import ops
+from .chain import TA, Stage
+from .read import PassStates
+from .samplers import STAGE_SAMPLER
+from .states import ENUMS, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, TTFF_PROJECTED
+
+CMP = ENUMS["CMP"]
+# Discard when the alpha test fails: the comparison that is true exactly when `a FUNC ref` is false.
+_FAIL = {CMP["LESS"]: ">=", CMP["EQUAL"]: "!=", CMP["LESSEQUAL"]: ">", CMP["GREATER"]: "<=",
+         CMP["NOTEQUAL"]: "==", CMP["GREATEREQUAL"]: "<"}
+
+IDENTITY4 = tuple(float(i == j) for i in range(4) for j in range(4))
+
+UniformValue = tuple[float, ...] | ParamRef
+
+
+@dataclass
+class Bump:
+    """What a BUMPENVMAP stage hands to the next one: its texel and the uniforms of its matrix/luminance."""
+
+    stage: Stage
+    texel: Var
+    matrix: Expr
+    luminance: tuple[Expr, Expr] | None  # (BumpEnvLScale, BumpEnvLOffset)
+
+
+class FragmentBuilder:
+    """A fragment program under construction: declares each input/uniform/local once, on first use."""
+
+    def __init__(self, name: str, constants: dict[str, UniformValue]):
+        self.program = Program(FRAGMENT, name)
+        self.constants = constants
+        self.prologue: list[Stmt] = []
+        self.body: list[Stmt] = []
+        self._vars: dict[tuple[str, str], Var] = {}
+
+    def _declare(self, kind: str, name: str, type_: Type, semantic: str | None, bucket: list[Var]) -> Var:
+        key = (kind, semantic or name)
+        var = self._vars.get(key)
+        if var is None:
+            var = Var(name, type_, kind, semantic)
+            self._vars[key] = var
+            bucket.append(var)
+        return var
+
+    def input(self, semantic: str, type_: Type) -> Var:
+        return self._declare(INPUT, semantic.lower(), type_, semantic, self.program.inputs)
+
+    def output(self, semantic: str, type_: Type) -> Var:
+        return self._declare(OUTPUT, f"out_{semantic.lower()}", type_, semantic, self.program.outputs)
+
+    def uniform(self, name: str, type_: Type, value: UniformValue) -> Var:
+        self.constants[name] = value
+        return self._declare(UNIFORM, name, type_, None, self.program.uniforms)
+
+    def sampler(self, name: str) -> Var:
+        return self._declare(SAMPLER, name, SAMPLER2D, None, self.program.samplers)
+
+    def local(self, name: str, type_: Type, init: Expr | None = None) -> Var:
+        fresh = ("local", name) not in self._vars
+        var = self._declare(LOCAL, name, type_, None, self.program.locals)
+        if fresh and init is not None:
+            self.prologue.append(Assign(var, init))
+        return var
+
+    def emit(self, stmt: Stmt) -> None:
+        self.body.append(stmt)
+
+    def finish(self) -> Program:
+        self.program.body = self.prologue + self.body
+        return self.program
+
+
+def as_color4(x: Expr) -> Expr:
+    """A COLOR input of any width as float4 (missing components from (0, 0, 0, 1))."""
+    n = x.type.size
+    if x.type == FLOAT4:
+        return x
+    if n == 1:
+        return b.float4(x, x, x, 1.0)
+    return b.float4(x, *([0.0] * (3 - n)), 1.0) if n < 4 else b.swz(x, "xyzw")
+
+
+def pad_coord(x: Expr, width: int) -> Expr:
+    """A texture coordinate as float4 for a TextureTransform: the first missing component is 1, the rest 0."""
+    fill = {1: (1.0, 0.0, 0.0), 2: (1.0, 0.0), 3: (1.0,), 4: ()}[width]
+    return b.float4(x, *fill) if fill else x
+
+
+class StageLowering:
+    """Emits the chain of `stages` into a FragmentBuilder (spec.md sections 3.1 to 3.5)."""
+
+    def __init__(self, states: PassStates, stages: list[Stage], builder: FragmentBuilder,
+                 coord_semantic: Callable[[Stage], str], vertex_outputs: dict[str, Type]):
+        self.states = states
+        self.warn = states.diagnostics.warn
+        self.stages = stages
+        self.f = builder
+        self.coord_semantic = coord_semantic
+        self.vertex_outputs = vertex_outputs
+        self.cur = self.f.local("cur", FLOAT4)
+        # CURRENT starts as DIFFUSE: until a stage writes it, reads of CURRENT read DIFFUSE itself.
+        self._cur_written = False
+        self._temp: Var | None = None
+
+    # -- registers and sources -------------------------------------------------------------------------------
+
+    @property
+    def diffuse(self) -> Expr:
+        """DIFFUSE, declaring the COLOR0 input on first use (a chain that never reads it has no input)."""
+        return as_color4(b.ref(self._color_input("COLOR0")))
+
+    def _color_input(self, semantic: str) -> Var:
+        type_ = self.vertex_outputs.get(semantic, FLOAT4)
+        return self.f.input(semantic, type_)
+
+    def specular(self) -> Expr:
+        return as_color4(b.ref(self._color_input("COLOR1")))
+
+    def temp(self) -> Var:
+        if self._temp is None:
+            self._temp = self.f.local("temp", FLOAT4, b.splat(0.0, FLOAT4))
+        return self._temp
+
+    def tfactor(self) -> Expr:
+        value = self.states.color_or_ref("TextureFactor")
+        var = b.ref(self.f.uniform("ffp_tfactor", FLOAT4, value))
+        return b.sat(var) if isinstance(value, ParamRef) else var
+
+    def constant(self, st: Stage) -> Expr:
+        n = st.index
+        if not self.states.is_set("Constant", n):
+            self.warn(f"stage {n} reads Constant, which the pass never sets; ffpipe uses 0 (Wine and DXVK; "
+                      "the documentation says 0xFFFFFFFF)", st.span)
+        value = self.states.color_or_ref("Constant", n)
+        var = b.ref(self.f.uniform(f"ffp_constant{n}", FLOAT4, value))
+        return b.sat(var) if isinstance(value, ParamRef) else var
+
+    def current(self, st: Stage | None = None) -> Expr:
+        """CURRENT as a stage reads it (on stage 0, and until a stage writes it, that is DIFFUSE)."""
+        if (st is not None and st.index == 0) or not self._cur_written:
+            return self.diffuse
+        return b.ref(self.cur)
+
+    def cur_for_update(self) -> Expr:
+        """CURRENT before a masked write: materialise the register first if no stage wrote it yet."""
+        if not self._cur_written:
+            self.f.emit(Assign(self.cur, self.diffuse))
+            self._cur_written = True
+        return b.ref(self.cur)
+
+    def source(self, src: int, st: Stage, tex: Var | None) -> Expr:
+        if src == TA["DIFFUSE"]:
+            return self.diffuse
+        if src == TA["CURRENT"]:
+            return self.current(st)
+        if src == TA["TEXTURE"]:
+            assert tex is not None, "a stage reading TEXTURE samples it"
+            return b.ref(tex)
+        if src == TA["TFACTOR"]:
+            return self.tfactor()
+        if src == TA["SPECULAR"]:
+            return self.specular()
+        if src == TA["TEMP"]:
+            return b.ref(self.temp())
+        return self.constant(st)
+
+    def arg(self, flags: int, st: Stage, tex: Var | None, is_color: bool, label: str) -> ops.Arg:
+        """One argument with COMPLEMENT then ALPHAREPLICATE applied, in the group's shape."""
+        src = self.source(flags & TA_SOURCE_MASK, st, tex)
+        alpha = b.swz(src, "w")
+        value = (b.swz(src, "www") if flags & TA_ALPHAREPLICATE else b.swz(src, "xyz")) if is_color else alpha
+        if flags & TA_COMPLEMENT:
+            alpha = b.sub(1.0, alpha)
+            value = b.sub(1.0, value)
+            var = self.f.local(label, value.type)
+            self.f.emit(Assign(var, value, span=st.color_span if is_color else st.alpha_span))
+            value = b.ref(var)
+            if not is_color:
+                alpha = value
+        return ops.Arg(value, alpha)
+
+    # -- one channel group -----------------------------------------------------------------------------------
+
+    def group_value(self, st: Stage, is_color: bool, tex: Var | None) -> Expr:
+        g = st.color if is_color else st.alpha
+        if g.fallback:
+            cur = self.current(st)
+            return b.swz(cur, "xyz") if is_color else b.swz(cur, "w")
+        prefix = "c" if is_color else "a"
+        args = {i: self.arg(flags, st, tex, is_color, f"s{st.index}_{prefix}arg{i}")
+                for i, flags in g.used_args()}
+        blend = {
+            "diffuse": lambda: b.swz(self.diffuse, "w"),
+            "texture": lambda: b.swz(b.ref(tex), "w"),  # type: ignore[arg-type]
+            "tfactor": lambda: b.swz(self.tfactor(), "w"),
+            "current": lambda: b.swz(self.current(st), "w"),
+        }
+        emit = g.opdef.emit
+        assert emit is not None
+        return emit(ops.OpInputs(args, blend, is_color))
+
+    # -- texture coordinates ---------------------------------------------------------------------------------
+
+    def coordinate(self, st: Stage, bump: Bump | None) -> tuple[Expr, str]:
+        """The coordinate stage `st` samples with and the Sample mode (spec.md 3.4 and 3.5)."""
+        semantic = self.coord_semantic(st)
+        out_type = self.vertex_outputs.get(semantic)
+        span = self.states.first_span([("TexCoordIndex", st.index), ("TextureTransformFlags", st.index)]) \
+            or st.span
+        if out_type is None or out_type.base != "float" or out_type.is_matrix:
+            self.warn(f"stage {st.index} samples with {semantic}, which the vertex program does not write; "
+                      "ffpipe uses (0, 0)", span)
+            coord: Expr = b.const(0.0, 0.0)
+            width = 2
+        else:
+            coord = b.ref(self.f.input(semantic, out_type))
+            width = out_type.size
+        count = st.ttff & 0xFF
+        projected = bool(st.ttff & TTFF_PROJECTED)
+        if count > 4:
+            self.warn(f"TextureTransformFlags[{st.index}] has a count of {count}; ffpipe applies no "
+                      "transform", span)
+            count = 0
+        if 2 <= count <= 4:
+            matrix = self.states.matrix_or_ref("TextureTransform", st.index)
+            value = IDENTITY4 if matrix is None else matrix
+            m = self.f.uniform(f"ffp_textransform{st.index}", FLOAT4X4, value)
+            coord = b.matmul(pad_coord(coord, width), b.ref(m))
+            width = count
+        divisor: Expr | None = None
+        if projected:
+            if count == 1:
+                self.warn(f"TextureTransformFlags[{st.index}] = COUNT1 | PROJECTED divides by the only "
+                          "component; ffpipe does not project", span)
+            elif width >= 2:
+                divisor = b.comp(coord, width - 1)
+        uv = b.swz(coord, "xy") if width >= 2 else b.float2(coord, 0.0)
+        if divisor is not None and bump is None:
+            return b.float4(uv, 0.0, divisor), "proj"
+        if divisor is not None:
+            uv = b.div(uv, divisor)
+        if bump is not None:
+            uv = b.add(uv, self.perturbation(bump))
+        return uv, "plain"
+
+    def perturbation(self, bump: Bump) -> Expr:
+        """(du, dv) of the bump texel times the bump stage's BumpEnvMat (row vector): u + M00 du + M10 dv."""
+        t = b.ref(bump.texel)
+        du = b.div(b.sub(b.mul(b.swz(t, "x"), 255.0), 128.0), 127.0)
+        dv = b.div(b.sub(b.mul(b.swz(t, "y"), 255.0), 128.0), 127.0)
+        return b.matmul(b.float2(du, dv), bump.matrix)
+
+    def bump_uniforms(self, st: Stage) -> tuple[Expr, tuple[Expr, Expr] | None]:
+        n = st.index
+        entries = [self.states.number_or_ref(f"BumpEnvMat{ij}", n) for ij in ("00", "01", "10", "11")]
+        if all(isinstance(e, float) for e in entries):
+            matrix: Expr = b.ref(self.f.uniform(f"ffp_bumpenvmat{n}", mat(2, 2), tuple(entries)))  # type: ignore[arg-type]
+        else:
+            # A parameter can stand for one entry only: give each entry its own uniform.
+            parts = [b.ref(self.f.uniform(f"ffp_bumpenvmat{n}_{ij}", FLOAT,
+                                          e if isinstance(e, ParamRef) else (e,)))
+                     for ij, e in zip(("00", "01", "10", "11"), entries, strict=True)]
+            matrix = b.construct(mat(2, 2), *parts)
+        if st.color.op != ops.BUMPENVMAPLUMINANCE:
+            return matrix, None
+        scale = self.states.number_or_ref("BumpEnvLScale", n)
+        offset = self.states.number_or_ref("BumpEnvLOffset", n)
+        if isinstance(scale, float) and isinstance(offset, float):
+            lum = b.ref(self.f.uniform(f"ffp_bumpenvl{n}", vec(2), (scale, offset)))
+            scale_e, offset_e = b.swz(lum, "x"), b.swz(lum, "y")
+        else:
+            scale_e = b.ref(self.f.uniform(f"ffp_bumpenvl{n}_scale", FLOAT,
+                                           scale if isinstance(scale, ParamRef) else (scale,)))
+            offset_e = b.ref(self.f.uniform(f"ffp_bumpenvl{n}_offset", FLOAT,
+                                            offset if isinstance(offset, ParamRef) else (offset,)))
+        return matrix, (scale_e, offset_e)
+
+    # -- the chain -------------------------------------------------------------------------------------------
+
+    def run(self) -> None:
+        bump: Bump | None = None
+        premodulate: tuple[bool, bool] | None = None
+        last = len(self.stages) - 1
+        for k, st in enumerate(self.stages):
+            self.f.emit(Comment(st.describe("color"), st.color_span or st.span))
+            if not st.is_bump and st.color.op != ops.DOTPRODUCT3:
+                text = st.describe("alpha") if st.alpha_active else \
+                    f"stage {st.index}: AlphaOp = DISABLE (alpha passes through)"
+                self.f.emit(Comment(text, st.alpha_span or st.span))
+            tex = self.sample(st, bump) if st.samples else None
+            if premodulate is not None:
+                self.apply_premodulate(st, tex, premodulate)
+            bump, premodulate = None, None
+            if st.is_bump:
+                if tex is not None:
+                    bump = Bump(st, tex, *self.bump_uniforms(st))
+                continue
+            color = self.group_value(st, True, tex)
+            if st.color.op == ops.DOTPRODUCT3 and not st.color.fallback:
+                d = self.f.local(f"s{st.index}_dot", FLOAT)
+                assert isinstance(color, Swizzle)
+                self.f.emit(Assign(d, color.base, span=st.color_span))
+                color, alpha = b.swz(b.ref(d), "xxx"), b.ref(d)
+            elif st.alpha_active:
+                alpha = self.group_value(st, False, tex)
+            else:
+                alpha = b.swz(self.current(st), "w")
+            target = self.cur
+            if st.result == TA["TEMP"]:
+                if k == last:
+                    self.warn(f"stage {st.index} is the last active stage and its ResultArg is Temp; "
+                              "the last stage always writes Current", self.states.span("ResultArg", st.index))
+                else:
+                    target = self.temp()
+            self.f.emit(Assign(target, b.float4(color, alpha), span=st.color_span or st.span))
+            if target is self.cur:
+                self._cur_written = True
+            if ops.PREMODULATE in (st.color.op, st.alpha.op):
+                premodulate = (st.color.op == ops.PREMODULATE,
+                               st.alpha_active and st.alpha.op == ops.PREMODULATE)
+
+    def sample(self, st: Stage, bump: Bump | None) -> Var:
+        coord, mode = self.coordinate(st, bump)
+        sampler = self.f.sampler(STAGE_SAMPLER.format(st.index))
+        tex = self.f.local(f"tex{st.index}", FLOAT4)
+        span = st.texture.span or st.span
+        self.f.emit(Assign(tex, Sample(sampler, coord, mode), span=span))
+        if bump is not None and bump.luminance is not None:
+            scale, offset = bump.luminance
+            lum = b.sat(b.add(b.mul(b.swz(b.ref(bump.texel), "z"), scale), offset))
+            self.f.emit(Comment(f"stage {st.index}: texel scaled by the luminance of stage "
+                                f"{bump.stage.index} (BUMPENVMAPLUMINANCE)", bump.stage.color_span))
+            self.f.emit(Assign(tex, b.mul(b.ref(tex), lum), span=bump.stage.color_span))
+        return tex
+
+    def apply_premodulate(self, st: Stage, tex: Var | None, which: tuple[bool, bool]) -> None:
+        prev = self.stages[self.stages.index(st) - 1]
+        if tex is None:
+            self.warn(f"stage {prev.index} is PREMODULATE but stage {st.index} has no texture; "
+                      "Current is not modulated", prev.span)
+            return
+        self.f.emit(Comment(f"stage {st.index}: Current modulated by this stage's texture "
+                            f"(PREMODULATE on stage {prev.index})", prev.span))
+        mask = (0, 1, 2) * which[0] + (3,) * which[1]
+        swizzle = "xyzw"[0:3] * which[0] + "w" * which[1]
+        if mask:
+            cur, t = self.cur_for_update(), b.ref(tex)
+            self.f.emit(Assign(self.cur, b.mul(b.swz(cur, swizzle), b.swz(t, swizzle)), mask, span=prev.span))
+
+    # -- after the stages ------------------------------------------------------------------------------------
+
+    def finish(self) -> None:
+        """Specular add, fog, alpha test and the COLOR0 output (spec.md 3.3, after the last stage)."""
+        st = self.states
+        if st.boolean("SpecularEnable"):
+            self.f.emit(Comment("SpecularEnable: Current.rgb += Specular.rgb", st.span("SpecularEnable")))
+            rgb = b.sat(b.add(b.swz(self.cur_for_update(), "xyz"), b.swz(self.specular(), "xyz")))
+            self.f.emit(Assign(self.cur, rgb, (0, 1, 2), span=st.span("SpecularEnable")))
+        if st.boolean("FogEnable"):
+            self.fog()
+        if st.boolean("AlphaTestEnable"):
+            self.alpha_test()
+        out = self.f.output("COLOR0", FLOAT4)
+        self.f.emit(Assign(out, self.current()))
+        if not self._cur_written:
+            self.f.program.locals.remove(self.cur)
+
+    def fog(self) -> None:
+        st = self.states
+        span = st.span("FogEnable")
+        fog_type = self.vertex_outputs.get("FOG0")
+        if fog_type is None:
+            self.warn("FogEnable is TRUE but the vertex program writes no FOG0; ffpipe uses the fog factor 1 "
+                      "(no fog)", span)
+            return
+        factor = b.sat(b.comp(b.ref(self.f.input("FOG0", fog_type)), 0))
+        color = b.swz(b.ref(self.f.uniform("ffp_fogcolor", FLOAT4, st.color_or_ref("FogColor"))), "xyz")
+        self.f.emit(Comment("FogEnable: rgb = lerp(FogColor, rgb, fog factor)", span))
+        f = self.f.local("fog", FLOAT)
+        self.f.emit(Assign(f, factor, span=span))
+        rgb = b.add(b.mul(b.swz(self.cur_for_update(), "xyz"), b.ref(f)), b.mul(color, b.sub(1.0, b.ref(f))))
+        self.f.emit(Assign(self.cur, rgb, (0, 1, 2), span=span))
+
+    def alpha_test(self) -> None:
+        st = self.states
+        func = st.integer("AlphaFunc")
+        span = st.first_span([("AlphaFunc", None), ("AlphaRef", None), ("AlphaTestEnable", None)])
+        name = next((k for k, v in CMP.items() if v == func), str(func))
+        self.f.emit(Comment(f"AlphaTestEnable: keep the pixel where round(alpha * 255) {name} AlphaRef",
+                            span))
+        if func == CMP["ALWAYS"]:
+            return
+        if func == CMP["NEVER"]:
+            self.f.emit(Discard(TRUE, span=span))
+            return
+        if func not in _FAIL:
+            raise EffectError(f"AlphaFunc = {func} is not a comparison", st.span("AlphaFunc"))
+        ref_value = st.raw("AlphaRef")
+        value: UniformValue = ref_value if isinstance(ref_value, ParamRef) \
+            else (float(st.integer("AlphaRef") & 0xFF),)
+        ref = b.ref(self.f.uniform("ffp_alpharef", FLOAT, value))
+        a8 = b.call("floor", b.add(b.mul(b.sat(b.swz(self.current(), "w")), 255.0), 0.5))
+        self.f.emit(Discard(b.binary(_FAIL[func], a8, ref), span=span))
+
+
+def lower_fragment(states: PassStates, stages: list[Stage], constants: dict[str, UniformValue],
+                   coord_semantic: Callable[[Stage], str], vertex_outputs: dict[str, Type],
+                   name: str = "ffp_fragment") -> Program:
+    builder = FragmentBuilder(name, constants)
+    lowering = StageLowering(states, stages, builder, coord_semantic, vertex_outputs)
+    lowering.run()
+    lowering.finish()
+    program = builder.finish()
+    program.span = states.pass_.span
+    return program
+

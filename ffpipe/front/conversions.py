@@ -1,0 +1,205 @@
+"""HLSL's implicit conversions and constant folding, shared by every expression the front end lowers.
+
+HLSL converts silently where GLSL would not: int literals to float, a scalar to any vector (broadcast), a
+longer vector to a shorter one (truncation, with a warning). The IR makes each of these explicit as a
+Convert (or folds it into a Const) so that back ends never guess.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ..diagnostics import Diagnostics, EffectError, Span
+from ..ir.nodes import Binary, Const, Convert, Expr, Index, Unary
+from ..ir.types import BOOL, Type
+
+ARITHMETIC = ("+", "-", "*", "/")
+LOGIC = ("&&", "||")
+
+
+def _cast_number(value: float, base: str) -> float:
+    if base == "bool":
+        return 1.0 if value != 0 else 0.0
+    if base == "int":
+        return float(math.trunc(value))
+    return float(value)
+
+
+def _reshape_values(values: tuple[float, ...], src: Type, dst: Type) -> tuple[float, ...]:
+    """The components a Convert keeps: broadcast a scalar, or the leading block of a vector/matrix."""
+    if src.shape == dst.shape:
+        return values
+    if src.shape == ():
+        return values * dst.size
+    if src.is_vector and (dst.is_vector or dst.shape == ()):
+        return values[: dst.size]
+    if src.is_matrix and dst.is_matrix:
+        return tuple(values[r * src.cols + c] for r in range(dst.rows) for c in range(dst.cols))
+    raise ValueError(f"cannot reshape {src} to {dst}")
+
+
+def convert(expr: Expr, to: Type) -> Expr:
+    """A Convert of `expr` to `to` (no checks), folded when `expr` is a constant."""
+    if expr.type == to:
+        return expr
+    if isinstance(expr, Const):
+        values = _reshape_values(expr.value, expr.type, to)
+        return Const(to, tuple(_cast_number(v, to.base) for v in values))
+    if expr.type.is_vector and to.shape == ():
+        first = Index(expr, 0, Type(expr.type.base))
+        return first if first.type == to else Convert(first, to)
+    return Convert(expr, to)
+
+
+def with_base(expr: Expr, base: str) -> Expr:
+    return convert(expr, expr.type.with_base(base))
+
+
+def _describe(t: Type) -> str:
+    return "a sampler" if t.is_sampler else str(t)
+
+
+def check_numeric(expr: Expr, span: Span, what: str) -> None:
+    if expr.type.is_sampler:
+        raise EffectError(f"{what} needs a number, vector or matrix, not a sampler", span)
+
+
+def coerce(expr: Expr, to: Type, span: Span, diagnostics: Diagnostics, what: str = "value") -> Expr:
+    """Implicit conversion as HLSL assigns: same shape, scalar broadcast, or truncation with a warning."""
+    src = expr.type
+    if src == to:
+        return expr
+    if src.is_sampler or to.is_sampler:
+        raise EffectError(f"cannot use {_describe(src)} as {_describe(to)} ({what})", span)
+    if src.shape == to.shape or src.shape == ():
+        return convert(expr, to)
+    if src.is_vector and (to.is_vector or to.shape == ()) and src.size > to.size:
+        diagnostics.warn(f"implicit truncation of {src} to {to} ({what})", span)
+        return convert(expr, to)
+    if src.is_matrix and to.is_matrix and src.rows >= to.rows and src.cols >= to.cols:
+        diagnostics.warn(f"implicit truncation of {src} to {to} ({what})", span)
+        return convert(expr, to)
+    raise EffectError(f"cannot convert {src} to {to} ({what})", span)
+
+
+def cast(expr: Expr, to: Type, span: Span) -> Expr:
+    """An explicit `(type)x`: like `coerce` but truncation is intended, so no warning."""
+    src = expr.type
+    if src.is_sampler or to.is_sampler:
+        raise EffectError(f"cannot cast {_describe(src)} to {_describe(to)}", span)
+    ok = (
+        src.shape == to.shape
+        or src.shape == ()
+        or (src.is_vector and (to.is_vector or to.shape == ()) and src.size >= to.size)
+        or (src.is_matrix and to.is_matrix and src.rows >= to.rows and src.cols >= to.cols)
+    )
+    if not ok:
+        raise EffectError(f"cannot cast {src} to {to}", span)
+    return convert(expr, to)
+
+
+def arithmetic_base(*types: Type) -> str:
+    """The base type an arithmetic expression computes in: float if any operand is float, else int."""
+    return "float" if any(t.base == "float" for t in types) else "int"
+
+
+def match_shapes(
+    exprs: list[Expr], span: Span, diagnostics: Diagnostics, what: str, broadcast: bool = False
+) -> list[Expr]:
+    """Bring operands to one shape: truncate longer vectors (warning); with `broadcast`, widen scalars too."""
+    shapes = [e.type.shape for e in exprs if e.type.shape != ()]
+    if not shapes:
+        return exprs
+    if any(len(s) != len(shapes[0]) for s in shapes):
+        kinds = " and ".join(str(e.type) for e in exprs)
+        raise EffectError(f"cannot combine {kinds} in {what}", span)
+    target = tuple(min(s[i] for s in shapes) for i in range(len(shapes[0])))
+    out = []
+    for e in exprs:
+        t = Type(e.type.base, target)
+        if e.type.shape == ():
+            out.append(convert(e, t) if broadcast else e)
+        elif e.type.shape != target:
+            diagnostics.warn(f"implicit truncation of {e.type} to {t} in {what}", span)
+            out.append(convert(e, t))
+        else:
+            out.append(e)
+    return out
+
+
+def _result_shape(*exprs: Expr) -> tuple[int, ...]:
+    return next((e.type.shape for e in exprs if e.type.shape != ()), ())
+
+
+def binary(op: str, left: Expr, right: Expr, span: Span, diagnostics: Diagnostics) -> Expr:
+    """A typed Binary with HLSL's promotions, folded when both sides are constants."""
+    for side in (left, right):
+        check_numeric(side, span, f"'{op}'")
+    base = "bool" if op in LOGIC else arithmetic_base(left.type, right.type)
+    left, right = with_base(left, base), with_base(right, base)
+    left, right = match_shapes([left, right], span, diagnostics, f"'{op}'")
+    shape = _result_shape(left, right)
+    result = Type("bool" if op not in ARITHMETIC else base, shape)
+    if isinstance(left, Const) and isinstance(right, Const):
+        folded = _fold_binary(op, left, right, result)
+        if folded is not None:
+            return folded
+    return Binary(op, left, right, result)
+
+
+def _fold_binary(op: str, left: Const, right: Const, result: Type) -> Const | None:
+    n = result.size
+    a = left.value * n if len(left.value) == 1 else left.value
+    b = right.value * n if len(right.value) == 1 else right.value
+    out = []
+    for x, y in zip(a, b, strict=True):
+        if op == "+":
+            v = x + y
+        elif op == "-":
+            v = x - y
+        elif op == "*":
+            v = x * y
+        elif op == "/":
+            if y == 0:
+                return None
+            v = float(math.trunc(x / y)) if result.base == "int" else x / y
+        elif op == "<":
+            v = float(x < y)
+        elif op == "<=":
+            v = float(x <= y)
+        elif op == ">":
+            v = float(x > y)
+        elif op == ">=":
+            v = float(x >= y)
+        elif op == "==":
+            v = float(x == y)
+        elif op == "!=":
+            v = float(x != y)
+        elif op == "&&":
+            v = float(bool(x) and bool(y))
+        else:
+            v = float(bool(x) or bool(y))
+        out.append(v)
+    return Const(result, tuple(out))
+
+
+def unary(op: str, operand: Expr, span: Span) -> Expr:
+    check_numeric(operand, span, f"'{op}'")
+    if op == "!":
+        operand = with_base(operand, "bool")
+        if isinstance(operand, Const):
+            return Const(operand.type, tuple(0.0 if v else 1.0 for v in operand.value))
+        return Unary("!", operand, operand.type)
+    if operand.type.base == "bool":
+        operand = with_base(operand, "int")
+    if isinstance(operand, Const):
+        return Const(operand.type, tuple(-v for v in operand.value))
+    return Unary("-", operand, operand.type)
+
+
+def to_condition(expr: Expr, span: Span, what: str) -> Expr:
+    """A scalar bool for `if`: numbers compare against zero, as in HLSL."""
+    check_numeric(expr, span, what)
+    if expr.type.shape != ():
+        raise EffectError(f"{what} must be a scalar, got {expr.type}", span)
+    return with_base(expr, "bool") if expr.type != BOOL else expr

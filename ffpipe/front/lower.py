@@ -1,0 +1,340 @@
+"""AST -> IR Effect: parameters with constant initializers, textures (images and texture shaders),
+samplers, techniques and passes with resolved states, and a Program for every `compile`."""
+
+from __future__ import annotations
+
+import os
+
+from ..diagnostics import Diagnostics, EffectError, Source, Span, suggest
+from ..ffp import states as S
+from ..ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateValue, Technique, TextureDecl
+from ..ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
+from ..ir.types import FLOAT4, Type
+from . import ast
+from .program import GlobalEnv, HlslLowerer, ProgramBuilder, Scope, StructType, referenced_vars
+from .state_values import StateResolver
+
+VERTEX_PROFILES = ("vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0")
+PIXEL_PROFILES = ("ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0")
+# Annotation names that give a texture's image file (the DirectX SDK and FX Composer spellings).
+RESOURCE_ANNOTATIONS = ("resourcename", "name", "file")
+TEXTURE_SHADER_INPUTS = ("POSITION0", "PSIZE0")
+
+
+class EffectLowerer:
+    def __init__(self, tree: ast.EffectFile, source: Source, diagnostics: Diagnostics):
+        self.tree = tree
+        self.source = source
+        self.diagnostics = diagnostics
+        self.effect = Effect(source)
+        self.env = GlobalEnv()
+        self.defined: dict[str, Span] = {}
+        self.consts = HlslLowerer(self.env, diagnostics)
+        self.resolver = StateResolver(
+            self._state_constant, set(), set(), set(), self._compile, self._inline_sampler
+        )
+        self._inline_name = "sampler"
+
+    # ------------------------------------------------------------ driver
+
+    def run(self) -> Effect:
+        techniques: list[ast.TechniqueDef] = []
+        texture_functions: list[tuple[TextureDecl, str, Span]] = []
+        for item in self.tree.items:
+            if isinstance(item, ast.StructDef):
+                self._define(item.name, item.span)
+                self.env.structs[item.name] = self._struct(item)
+            elif isinstance(item, ast.FunctionDef):
+                self._define(item.name, item.span)
+                self.env.functions[item.name] = item
+            elif isinstance(item, ast.GlobalDecl):
+                self._define(item.name, item.span)
+                found = self._global(item)
+                if found is not None:
+                    texture_functions.append(found)
+            elif isinstance(item, ast.TechniqueDef):
+                techniques.append(item)
+        self.resolver.parameters = set(self.effect.parameters)
+        self.resolver.textures = set(self.effect.textures)
+        self.resolver.samplers = set(self.effect.samplers)
+        for decl, function, span in texture_functions:
+            fn = self.env.functions.get(function)
+            if fn is None:
+                raise EffectError(
+                    f"texture shader function '{function}' is not defined"
+                    + suggest(function, self.env.functions),
+                    span,
+                )
+            decl.function = self._program(TEXTURE, fn, [], span)
+        names: dict[str, Span] = {}
+        for i, tech in enumerate(techniques):
+            technique = self._technique(tech, i)
+            if technique.name in names:
+                raise EffectError(
+                    f"redefinition of technique '{technique.name}'",
+                    tech.span,
+                    [f"first defined at {_where(names[technique.name])}"],
+                )
+            names[technique.name] = tech.span
+            self.effect.techniques.append(technique)
+        return self.effect
+
+    def _define(self, name: str, span: Span) -> None:
+        if name in self.defined:
+            raise EffectError(
+                f"redefinition of '{name}'", span, [f"first defined at {_where(self.defined[name])}"]
+            )
+        self.defined[name] = span
+
+    # ------------------------------------------------------------ declarations
+
+    def _struct(self, item: ast.StructDef) -> StructType:
+        fields = []
+        seen: set[str] = set()
+        for f in item.fields:
+            if f.name in seen:
+                raise EffectError(f"duplicate field '{f.name}' in struct '{item.name}'", f.span)
+            seen.add(f.name)
+            t = self.env.resolve_type(f.type_name, f.span)
+            assert t is not None
+            if isinstance(t, Type) and t.is_sampler:
+                raise EffectError("a sampler cannot be a struct field", f.span)
+            fields.append((f.name, t, f.semantic, f.semantic_span or f.span))
+        return StructType(item.name, fields)
+
+    def _annotations(self, items: list[ast.Annotation]) -> dict[str, object]:
+        out: dict[str, object] = {}
+        for a in items:
+            value = a.value
+            if isinstance(value, ast.InitList):
+                value = tuple(self.consts.constant(value, None, f"annotation '{a.name}'").value)
+            out[a.name] = value
+        return out
+
+    def _global(self, item: ast.GlobalDecl) -> tuple[TextureDecl, str, Span] | None:
+        """Register one global; a texture shader's function is returned for compiling after all globals."""
+        type_name = item.type_name
+        if type_name.lower().startswith("texture"):
+            return self._texture(item)
+        if type_name == "string":
+            if item.init is not None and not isinstance(item.init, ast.StringLit):
+                raise EffectError(f"string '{item.name}' needs a string initializer", item.init.span)
+            self.env.others.add(item.name)
+            return None
+        t = self.env.resolve_type(type_name, item.type_span)
+        if isinstance(t, StructType):
+            raise EffectError(
+                "struct parameters are not supported; declare one parameter per field", item.type_span
+            )
+        assert t is not None
+        if t.is_sampler:
+            self._sampler(item)
+            return None
+        if isinstance(item.init, ast.SamplerBlock):
+            raise EffectError(f"sampler_state initializes a sampler, not {t}", item.init.span)
+        value = None
+        if item.init is not None:
+            value = self.consts.constant(item.init, t, f"the initializer of '{item.name}'").value
+        if "static" in item.storage:
+            self.env.statics[item.name] = (
+                self.consts.constant(item.init, t, f"'{item.name}'")
+                if item.init is not None
+                else self.consts.constant(ast.Number(0.0, True, "0", item.span), t, "")
+            )
+            return None
+        param = Parameter(
+            item.name,
+            t,
+            item.semantic,
+            self._annotations(item.annotations),
+            tuple(float(v) for v in value) if value is not None else None,
+            item.span,
+        )
+        self.effect.parameters[item.name] = param
+        self.env.parameters[item.name] = param
+        return None
+
+    def _texture(self, item: ast.GlobalDecl) -> tuple[TextureDecl, str, Span] | None:
+        if item.init is not None:
+            raise EffectError(
+                'a texture takes its image from an annotation (string ResourceName = "file";)', item.init.span
+            )
+        annotations = self._annotations(item.annotations)
+        decl = TextureDecl(item.name, annotations=annotations, span=item.span)
+        by_key = {a.name.lower(): a for a in item.annotations}
+        for key in RESOURCE_ANNOTATIONS:
+            a = by_key.get(key)
+            if a is not None and isinstance(a.value, str):
+                decl.resource = self._resource_path(a.value)
+                break
+        for key in ("width", "height"):
+            a = by_key.get(key)
+            if a is None:
+                continue
+            if not isinstance(a.value, int) or isinstance(a.value, bool) or a.value <= 0:
+                raise EffectError(f"texture {key} must be a positive whole number", a.value_span)
+            setattr(decl, key, a.value)
+        self.effect.textures[item.name] = decl
+        self.env.textures.add(item.name)
+        function = by_key.get("function")
+        if function is None:
+            return None
+        if not isinstance(function.value, str):
+            raise EffectError(
+                "the 'function' annotation names a function: string function = \"Fn\";", function.value_span
+            )
+        return decl, function.value, function.value_span
+
+    def _resource_path(self, value: str) -> str:
+        if os.path.isabs(value) or self.source.path.startswith("<"):
+            return value
+        return os.path.normpath(os.path.join(os.path.dirname(self.source.path), value))
+
+    def _sampler(self, item: ast.GlobalDecl) -> None:
+        if item.init is None:
+            decl = SamplerDecl(item.name, span=item.span)
+        elif isinstance(item.init, ast.SamplerBlock):
+            decl = self._sampler_block(item.name, item.init)
+            decl.span = item.span
+        else:
+            raise EffectError("a sampler is initialized with sampler_state { ... }", item.init.span)
+        self.effect.samplers[item.name] = decl
+        self.env.samplers.add(item.name)
+
+    def _sampler_block(self, name: str, block: ast.SamplerBlock) -> SamplerDecl:
+        decl = SamplerDecl(name, span=block.span)
+        # Textures must be known before resolving `Texture = <T>`: globals come first in a valid file.
+        self.resolver.textures = set(self.effect.textures)
+        allowed = [d.name for d in S._DEFS if d.scope == S.SAMPLER_STATE] + ["Texture"]
+        for sa in block.states:
+            d = S.lookup_state(sa.name)
+            if d is None or (d.scope != S.SAMPLER_STATE and d.name != "Texture"):
+                what = "unknown sampler state" if d is None else "not a sampler state:"
+                raise EffectError(f"{what} '{sa.name}'" + suggest(sa.name, allowed), sa.span)
+            if sa.index is not None:
+                raise EffectError("a state inside sampler_state takes no index", sa.index_span or sa.span)
+            value = self.resolver.resolve(d, sa.value)
+            if d.name == "Texture":
+                decl.texture = value.name if isinstance(value, ParamRef) else None
+            decl.states[d.name] = StateValue(value, sa.value.span)
+        return decl
+
+    def _inline_sampler(self, block: ast.SamplerBlock) -> SamplerDecl:
+        return self._sampler_block(self._inline_name, block)
+
+    # ------------------------------------------------------------ programs
+
+    def _program(self, stage: str, fn: ast.FunctionDef, args: list[ast.Expr], span: Span) -> Program:
+        builder = ProgramBuilder(stage, fn.name, span, self.env.global_names())
+        HlslLowerer(self.env, self.diagnostics, builder).compile_entry(fn, args, span)
+        program = builder.program
+        if stage == FRAGMENT:
+            # A pixel shader often takes the vertex output struct, POSITION included; only what it reads
+            # is an input (and POSITION cannot be read).
+            used = referenced_vars(program.body)
+            program.inputs = [v for v in program.inputs if id(v) in used]
+            for v in program.inputs:
+                if v.semantic == "POSITION0":
+                    raise EffectError(
+                        f"pixel shader '{fn.name}' reads POSITION, which a pixel shader cannot read",
+                        v.span or fn.span,
+                    )
+        outputs = {v.semantic: v for v in program.outputs}
+        if stage == VERTEX:
+            if "POSITION0" not in outputs:
+                raise EffectError(f"vertex shader '{fn.name}' does not output POSITION", fn.span)
+        else:
+            kind = "pixel shader" if stage == FRAGMENT else "texture shader"
+            for v in program.outputs:
+                if v.semantic != "COLOR0":
+                    raise EffectError(
+                        f"a {kind} writes only COLOR0, but '{fn.name}' outputs {v.semantic}",
+                        v.span or fn.span,
+                    )
+                if v.type != FLOAT4:
+                    raise EffectError(
+                        f"the COLOR0 output of {kind} '{fn.name}' must be float4, not {v.type}",
+                        v.span or fn.span,
+                    )
+            if "COLOR0" not in outputs:
+                raise EffectError(f"{kind} '{fn.name}' does not output COLOR", fn.span)
+        if stage == TEXTURE:
+            for v in program.inputs:
+                if v.semantic not in TEXTURE_SHADER_INPUTS:
+                    raise EffectError(
+                        f"a texture shader takes POSITION (uv) and PSIZE (texel size), not {v.semantic}",
+                        v.span or fn.span,
+                    )
+        return program
+
+    def _compile(self, state: str, sv: ast.SVCompile) -> Program:
+        profile = sv.profile.lower()
+        if profile not in VERTEX_PROFILES + PIXEL_PROFILES:
+            raise EffectError(
+                f"unknown shader profile '{sv.profile}'" + suggest(profile, VERTEX_PROFILES + PIXEL_PROFILES),
+                sv.profile_span,
+            )
+        stage = VERTEX if profile.startswith("vs_") else FRAGMENT
+        want = VERTEX if state == "VertexShader" else FRAGMENT
+        if stage != want:
+            prefix = "vs_" if want == VERTEX else "ps_"
+            raise EffectError(f"{state} needs a {prefix}* profile, got '{sv.profile}'", sv.profile_span)
+        fn = self.env.functions.get(sv.entry)
+        if fn is None:
+            raise EffectError(
+                f"unknown function '{sv.entry}' in compile" + suggest(sv.entry, self.env.functions),
+                sv.entry_span,
+            )
+        return self._program(stage, fn, sv.args, sv.span)
+
+    def _state_constant(self, expr: ast.Expr) -> tuple[float, ...]:
+        value = self.consts.value(expr, Scope(), None)
+        if not isinstance(value, Const):
+            raise EffectError("a state value must be a constant", expr.span)
+        return tuple(float(v) for v in value.value)
+
+    # ------------------------------------------------------------ techniques
+
+    def _technique(self, tech: ast.TechniqueDef, index: int) -> Technique:
+        name = tech.name if tech.name is not None else f"technique{index}"
+        technique = Technique(name, annotations=self._annotations(tech.annotations), span=tech.span)
+        for i, p in enumerate(tech.passes):
+            technique.passes.append(self._pass(p, i, name))
+        return technique
+
+    def _pass(self, p: ast.PassDef, index: int, technique: str) -> Pass:
+        name = p.name if p.name is not None else f"pass{index}"
+        pass_ = Pass(name, annotations=self._annotations(p.annotations), span=p.span)
+        for sa in p.states:
+            d = S.lookup_state(sa.name)
+            if d is None:
+                raise EffectError(f"unknown state '{sa.name}'" + suggest(sa.name, S.state_names()), sa.span)
+            key_index: int | None = None
+            if d.indexed:
+                key_index = sa.index if sa.index is not None else 0
+                if not 0 <= key_index <= d.max_index:
+                    raise EffectError(
+                        f"index {key_index} is out of range for {d.name} (0..{d.max_index})",
+                        sa.index_span or sa.span,
+                    )
+            elif sa.index is not None:
+                raise EffectError(f"{d.name} takes no index", sa.index_span or sa.span)
+            self._inline_name = f"{technique}_{name}_sampler{key_index or 0}"
+            value = self.resolver.resolve(d, sa.value)
+            pass_.states[(d.name, key_index)] = StateValue(value, sa.value.span)
+        vs = pass_.state("VertexShader")
+        if vs is not None and isinstance(vs.value, Program):
+            pass_.vertex = vs.value
+        ps = pass_.state("PixelShader")
+        if ps is not None and isinstance(ps.value, Program):
+            pass_.fragment = ps.value
+        return pass_
+
+
+def _where(span: Span) -> str:
+    return f"{span.path}:{span.line}:{span.col}"
+
+
+def lower_effect(tree: ast.EffectFile, source: Source, diagnostics: Diagnostics | None = None) -> Effect:
+    """The IR Effect of a parsed file; every user mistake is an EffectError at its token."""
+    return EffectLowerer(tree, source, diagnostics or Diagnostics()).run()

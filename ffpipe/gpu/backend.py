@@ -1,0 +1,147 @@
+"""The GPU back end: draw a Frame with the emitted GLSL on a headless moderngl context."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from ..back.glsl import GlslPass, conventions, emit_pass
+from ..diagnostics import FfpipeError
+from ..frame import DrawPass, Frame, TextureImage, half_pixel_offset
+from ..ir.module import SamplerState
+from . import render_state, textures
+from .context import get_context, get_gl
+from .mesh import MeshBuffers
+from .programs import ProgramCache
+from .samplers import SamplerCache
+
+TARGET = "glsl330"
+_TRIANGLES = 0x0004
+_UNBOUND_STATE = SamplerState()  # point, wrap: the 1x1 black texel whatever the coordinate
+
+
+class _Runtime:
+    """Per-context objects that outlive a frame: programs, samplers, framebuffers, the unbound texture."""
+
+    def __init__(self) -> None:
+        self.ctx = get_context()
+        self.gl = get_gl()
+        self.programs = ProgramCache(self.ctx)
+        self.samplers = SamplerCache(self.ctx, self.gl)
+        self.unbound = textures.unbound_texture(self.ctx, self.gl)
+        self._framebuffers: dict[tuple[int, int], Any] = {}
+
+    def framebuffer(self, size: tuple[int, int]) -> Any:
+        fbo = self._framebuffers.get(size)
+        if fbo is None:
+            ctx = self.ctx
+            fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer(size, 4)],
+                                  depth_attachment=ctx.depth_renderbuffer(size))
+            self._framebuffers[size] = fbo
+        return fbo
+
+
+_runtime: _Runtime | None = None
+
+
+def runtime() -> _Runtime:
+    global _runtime
+    if _runtime is None:
+        _runtime = _Runtime()
+    return _runtime
+
+
+class GpuBackend:
+    """Renders a Frame into RGBA8 (row 0 = top) through GLSL 3.30 on the process's EGL context."""
+
+    name = "gpu"
+
+    def __init__(self) -> None:
+        self.timings: dict[str, float] = {}
+
+    @property
+    def renderer(self) -> str:
+        """GL_RENDERER of the context, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)'."""
+        return str(runtime().ctx.info["GL_RENDERER"])
+
+    def render(self, frame: Frame) -> np.ndarray:
+        rt = runtime()
+        t0 = time.perf_counter()
+        width, height = frame.size
+        if width <= 0 or height <= 0:
+            raise FfpipeError(f"frame size must be positive, not {width}x{height}")
+        fbo = rt.framebuffer((width, height))
+        render_state.reset_for_clear(fbo)
+        fbo.clear(*(float(c) for c in frame.clear_color), depth=1.0)
+        half = half_pixel_offset(frame)
+        mesh = MeshBuffers(rt.ctx, frame.geometry) if np.asarray(frame.geometry.indices).size else None
+        uploaded: dict[int, Any] = {}
+        try:
+            for draw in frame.passes:
+                if mesh is not None:
+                    self._draw(rt, fbo, mesh, draw, half, uploaded)
+            data = fbo.read(components=4, alignment=1)
+        finally:
+            for texture in uploaded.values():
+                texture.release()
+            if mesh is not None:
+                mesh.release()
+        pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)
+        self.timings = {"total": time.perf_counter() - t0}
+        return conventions.rows_top_first(pixels)
+
+    def _draw(self, rt: _Runtime, fbo: Any, mesh: MeshBuffers, draw: DrawPass,
+              half: tuple[np.float32, np.float32], uploaded: dict[int, Any]) -> None:
+        glsl = emit_pass(draw.pass_, TARGET)
+        program = rt.programs.get(glsl.vertex, glsl.fragment)
+        _set_uniforms(program, glsl, draw, half)
+        self._bind_samplers(rt, program, glsl, draw, uploaded)
+        render_state.apply(rt.ctx, rt.gl, fbo, draw.pass_.render)
+        name = draw.pass_.vertex.name if draw.pass_.vertex else ""
+        mesh.vertex_array(program, glsl, name).render(_TRIANGLES)
+
+    @staticmethod
+    def _bind_samplers(rt: _Runtime, program: Any, glsl: GlslPass, draw: DrawPass,
+                       uploaded: dict[int, Any]) -> None:
+        for unit, (glsl_name, var_name) in enumerate(glsl.samplers.items()):
+            if var_name not in draw.samplers:
+                raise FfpipeError(f"pass '{draw.pass_.name}' binds nothing to sampler '{var_name}'")
+            bound = draw.samplers[var_name]
+            member = program.get(glsl_name, None)
+            if member is None:
+                continue
+            member.value = unit
+            if bound.image is None:
+                rt.unbound.use(unit)
+                rt.samplers.get(_UNBOUND_STATE).use(unit)
+                continue
+            texture = uploaded.get(id(bound.image))
+            if texture is None:
+                texture = uploaded[id(bound.image)] = textures.upload(rt.ctx, rt.gl, _image(bound.image))
+            texture.use(unit)
+            rt.samplers.get(bound.state).use(unit)
+
+
+def _image(image: TextureImage) -> TextureImage:
+    if not image.levels:
+        raise FfpipeError("a bound texture image has no levels")
+    return image
+
+
+def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.float32, np.float32]) -> None:
+    for glsl_name, var in glsl.uniforms.items():
+        if var.name not in draw.uniforms:
+            raise FfpipeError(f"pass '{draw.pass_.name}' has no value for uniform '{var.name}'", var.span)
+        member = program.get(glsl_name, None)
+        if member is None:  # optimised away by the driver
+            continue
+        try:
+            data = conventions.uniform_data(draw.uniforms[var.name], var.type)
+        except FfpipeError as e:
+            raise FfpipeError(f"uniform '{var.name}': {e.message}", var.span) from None
+        member.write(data.tobytes())
+    member = program.get(glsl.half_pixel, None)
+    if member is not None:
+        member.value = (float(half[0]), float(half[1]))

@@ -1,0 +1,41 @@
+"""RGBA8 textures from TextureImage levels, uploaded top row first (so D3D (u, v) = GL (s, t))."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..diagnostics import FfpipeError
+from ..frame import TextureImage
+from . import gl as glenum
+from .gl import GL
+
+UNBOUND_TEXEL = (0, 0, 0, 255)  # what D3D9 reads from a stage with no texture
+
+
+def _check_level(level: np.ndarray, index: int) -> np.ndarray:
+    if level.dtype != np.uint8 or level.ndim != 3 or level.shape[2] != 4:
+        raise FfpipeError(f"texture level {index} must be (H, W, 4) uint8, not {level.shape} {level.dtype}")
+    return np.ascontiguousarray(level)
+
+
+def upload(ctx: Any, gl: GL, image: TextureImage) -> Any:
+    """A moderngl texture holding every level of `image` (levels 1.. only when present)."""
+    levels = [_check_level(level, i) for i, level in enumerate(image.levels)]
+    base = levels[0]
+    texture = ctx.texture((base.shape[1], base.shape[0]), 4, base.tobytes(), alignment=1)
+    if len(levels) > 1:
+        texture.build_mipmaps(0, len(levels) - 1)  # allocates the levels; ours then replace their contents
+        for i, level in enumerate(levels[1:], start=1):
+            texture.write(level.tobytes(), level=i, alignment=1)
+    texture.use(0)
+    # Complete with exactly the levels given, so a mipmapped filter over a single level still samples it.
+    gl.glTexParameteri(glenum.TEXTURE_2D, glenum.TEXTURE_BASE_LEVEL, 0)
+    gl.glTexParameteri(glenum.TEXTURE_2D, glenum.TEXTURE_MAX_LEVEL, len(levels) - 1)
+    return texture
+
+
+def unbound_texture(ctx: Any, gl: GL) -> Any:
+    texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 4)
+    return upload(ctx, gl, TextureImage([texel]))

@@ -1,0 +1,37 @@
+"""Load an effect file all the way to validated IR: parse, lower the fixed-function stages, validate."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from . import ffp, front
+from .diagnostics import Diagnostics, UsageError
+from .ir import validate
+from .ir.module import Effect
+
+YAML_SUFFIXES = (".yaml", ".yml")
+
+
+def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bool = False) -> Effect:
+    """The effect at `path` (.fx, or .yaml/.yml) with every pass lowered and validated.
+
+    Warnings go to `diagnostics` (a fresh one when None); with `strict` they are errors.
+    """
+    diag = diagnostics if diagnostics is not None else Diagnostics(strict=strict)
+    file = Path(path)
+    if not file.is_file():
+        raise UsageError(f"no such effect file: {file}")
+    if file.suffix.lower() in YAML_SUFFIXES:
+        from .front import yaml_front
+
+        effect = yaml_front.parse_file(file, diag)
+    else:
+        effect = front.parse_file(file, diag)
+    for technique in effect.techniques:
+        for pass_ in technique.passes:
+            ffp.lower_pass(effect, pass_, diag)
+            for program in (pass_.vertex, pass_.fragment):
+                if program is not None:
+                    validate.validate_program(program)
+            validate.validate_pass(pass_)
+    return effect

@@ -1,0 +1,129 @@
+"""Coverage: integer edge functions at pixel centres, many triangles at once, emitted as 2x2 quads.
+
+Rule (spec.md section 5): in the snapped frame pixel (i, j) is the point (256 i, 256 j); for a counter-clockwise
+triangle the edge a -> b has `e = xd*(Y - ya) - yd*(X - xa)`; a pixel is inside when every `e > 0`, or `e == 0`
+on an edge that owns it (horizontal: `xd >= 0`; otherwise `yd <= 0`).
+
+Triangles are grouped by the size of their quad-aligned bounding box, and each group's edge functions are
+evaluated on its bounding-box grids in one NumPy expression; there is no loop per triangle or per pixel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .setup import SUBPIXEL, Setup
+
+CHUNK_PIXELS = 1 << 20  # edge-function samples evaluated per NumPy call (bounds temporary memory)
+_CLASSES = np.array([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024,
+                     1536, 2048, 3072, 4096, 6144, 8192])
+
+
+@dataclass
+class Quads:
+    """Every 2x2 quad that a triangle touches: `tri` (Q,) index into the Setup (ascending), quad origin `x`,
+    `y` (Q,) (even GL window pixel coordinates, y up), `mask` (Q, 4) coverage of pixels (x, y), (x+1, y),
+    (x, y+1), (x+1, y+1). Uncovered pixels of a quad are helper invocations."""
+
+    tri: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    mask: np.ndarray
+
+    @property
+    def count(self) -> int:
+        return int(self.tri.size)
+
+
+def _edges(fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per triangle and edge: start point, direction (xd, yd) and the tie bias (0 on owning edges, else -1)."""
+    a = fixed
+    b = np.roll(fixed, -1, axis=1)  # edges v0->v1, v1->v2, v2->v0
+    xd = b[:, :, 0] - a[:, :, 0]
+    yd = b[:, :, 1] - a[:, :, 1]
+    own = np.where(yd == 0, xd >= 0, yd <= 0)
+    return a[:, :, 0], a[:, :, 1], xd, yd, own.astype(np.int64) - 1
+
+
+def _size_class(n: np.ndarray) -> np.ndarray:
+    return np.searchsorted(_CLASSES, n)
+
+
+def rasterize(setup: Setup, width: int, height: int) -> Quads:
+    """All quads with at least one covered pixel, for every triangle of `setup`, in primitive order."""
+    fixed = setup.fixed
+    if fixed.shape[0] == 0:
+        return _empty()
+    lo = fixed.min(axis=1)
+    hi = fixed.max(axis=1)
+    i0 = np.maximum(-((-lo[:, 0]) // SUBPIXEL), 0)
+    j0 = np.maximum(-((-lo[:, 1]) // SUBPIXEL), 0)
+    i1 = np.minimum(hi[:, 0] // SUBPIXEL, width - 1)
+    j1 = np.minimum(hi[:, 1] // SUBPIXEL, height - 1)
+    live = np.nonzero((i0 <= i1) & (j0 <= j1))[0]
+    if live.size == 0:
+        return _empty()
+    qx0, qy0 = i0[live] & ~1, j0[live] & ~1
+    nqx = (i1[live] - qx0) // 2 + 1
+    nqy = (j1[live] - qy0) // 2 + 1
+    cx, cy = _size_class(nqx), _size_class(nqy)
+    key = cy * len(_CLASSES) + cx
+    xa, ya, xd, yd, bias = _edges(fixed[live])
+    # Edge value at each triangle's grid origin, tie bias folded in so that "inside" is e >= 0.
+    e0 = xd * (SUBPIXEL * qy0[:, None] - ya) - yd * (SUBPIXEL * qx0[:, None] - xa) + bias
+    step_x, step_y = -yd * SUBPIXEL, xd * SUBPIXEL
+
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+    order = np.argsort(key, kind="stable")
+    keys_sorted = key[order]
+    starts = np.flatnonzero(np.r_[True, keys_sorted[1:] != keys_sorted[:-1]])
+    ends = np.r_[starts[1:], keys_sorted.size]
+    for s, e in zip(starts, ends, strict=True):
+        members = order[s:e]
+        gx = int(_CLASSES[cx[members[0]]])
+        gy = int(_CLASSES[cy[members[0]]])
+        per_tri = 4 * gx * gy
+        step = max(1, CHUNK_PIXELS // per_tri)
+        for c in range(0, members.size, step):
+            parts.append(_rasterize_group(members[c:c + step], gx, gy, e0, step_x, step_y, qx0, qy0,
+                                          width, height))
+    tri = np.concatenate([p[0] for p in parts])
+    srt = np.argsort(tri, kind="stable")
+    return Quads(live[tri[srt]], np.concatenate([p[1] for p in parts])[srt],
+                 np.concatenate([p[2] for p in parts])[srt], np.concatenate([p[3] for p in parts])[srt])
+
+
+def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step_x: np.ndarray,
+                     step_y: np.ndarray, qx0: np.ndarray, qy0: np.ndarray, width: int,
+                     height: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    di = np.arange(2 * gx, dtype=np.int64)
+    dj = np.arange(2 * gy, dtype=np.int64)
+    inside = None
+    for k in range(3):
+        ev = (e0[members, k][:, None, None] + step_y[members, k][:, None, None] * dj[None, :, None]
+              + step_x[members, k][:, None, None] * di[None, None, :])
+        inside = ev >= 0 if inside is None else (inside & (ev >= 0))
+    assert inside is not None
+    on_screen = ((qx0[members][:, None, None] + di[None, None, :]) < width) & \
+                ((qy0[members][:, None, None] + dj[None, :, None]) < height)
+    inside &= on_screen
+    quad = inside.reshape(members.size, gy, 2, gx, 2).transpose(0, 1, 3, 2, 4).reshape(members.size, gy, gx, 4)
+    t, qy, qx = np.nonzero(quad.any(axis=3))
+    return members[t], qx0[members[t]] + 2 * qx, qy0[members[t]] + 2 * qy, quad[t, qy, qx]
+
+
+def _empty() -> Quads:
+    z = np.zeros(0, dtype=np.int64)
+    return Quads(z, z, z, np.zeros((0, 4), dtype=bool))
+
+
+def coverage_counts(quads: Quads, width: int, height: int) -> np.ndarray:
+    """How many triangles cover each pixel (H, W), GL window rows (row 0 = bottom); for tests and reports."""
+    counts = np.zeros(height * width, dtype=np.int64)
+    xs = quads.x[:, None] + np.array([0, 1, 0, 1])[None, :]
+    ys = quads.y[:, None] + np.array([0, 0, 1, 1])[None, :]
+    sel = quads.mask
+    np.add.at(counts, ys[sel] * width + xs[sel], 1)
+    return counts.reshape(height, width)

@@ -1,0 +1,1 @@
+"""Tests of the .fx / YAML front end and the IR validator."""
