@@ -47,7 +47,7 @@ technique DetailModulate2X
         Texture[0] = <BaseMap>;
         MINFILTER[0] = LINEAR; MAGFILTER[0] = LINEAR;
         Texture[1] = <DetailMap>;
-        MinFilter[1] = Point; MagFilter[1] = Point;
+        MinFilter[1] = Linear; MagFilter[1] = Linear; MipFilter[1] = Linear;
         AddressU[1] = Wrap; AddressV[1] = Wrap;
 
         COLOROP[0] = SELECTARG1;

@@ -243,6 +243,9 @@ def main(argv: list[str] | None = None) -> int:
         return err.exit_code
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # the reader (`| head`) left; what was asked is done or moot
+        sys.stderr.close()
+        return EXIT_OK
     _print_warnings(diag)
     return code
 

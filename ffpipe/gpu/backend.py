@@ -105,9 +105,14 @@ class GpuBackend:
     @staticmethod
     def _bind_samplers(rt: _Runtime, program: Any, glsl: GlslPass, draw: DrawPass,
                        uploaded: dict[int, Any]) -> None:
-        for unit, (glsl_name, var_name) in enumerate(glsl.samplers.items()):
+        for var_name in glsl.samplers.values():
             if var_name not in draw.samplers:
                 raise FfpipeError(f"pass '{draw.pass_.name}' binds nothing to sampler '{var_name}'")
+            image = draw.samplers[var_name].image
+            if image is not None and id(image) not in uploaded:
+                # Uploading binds to unit 0, so every upload comes before any unit is assigned.
+                uploaded[id(image)] = textures.upload(rt.ctx, rt.gl, _image(image))
+        for unit, (glsl_name, var_name) in enumerate(glsl.samplers.items()):
             bound = draw.samplers[var_name]
             member = program.get(glsl_name, None)
             if member is None:
@@ -117,10 +122,7 @@ class GpuBackend:
                 rt.unbound.use(unit)
                 rt.samplers.get(_UNBOUND_STATE).use(unit)
                 continue
-            texture = uploaded.get(id(bound.image))
-            if texture is None:
-                texture = uploaded[id(bound.image)] = textures.upload(rt.ctx, rt.gl, _image(bound.image))
-            texture.use(unit)
+            uploaded[id(bound.image)].use(unit)
             rt.samplers.get(bound.state).use(unit)
 
 

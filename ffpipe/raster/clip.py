@@ -4,9 +4,10 @@ with `to_gl_depth` first, which is the D3D volume 0 <= z <= w), vectorised over 
 Sutherland-Hodgman in the order and float32 arithmetic of Mesa's draw module (what llvmpipe runs): planes
 right, left, top, bottom, near, far, each applied only to polygons with a vertex outside it; a new vertex is
 interpolated, with every varying, from the end of the cut edge nearer the plane (ties: the inside end). That
-choice matters: always starting from the inside vertex (spec.md's wording) missed pixels on llvmpipe. The clipped polygon is
-fan-triangulated. Output triangles keep primitive order, and reuse the original vertices where a polygon
-keeps them (llvmpipe projects those differently from the vertices the clipper makes, see setup.viewport).
+choice matters: always starting from the inside vertex (spec.md's wording) missed pixels on llvmpipe.
+The clipped polygon is fan-triangulated. Output triangles keep primitive order, and reuse the original vertices
+where a polygon keeps them (llvmpipe projects those differently from the vertices the clipper makes, see
+setup.viewport).
 """
 
 from __future__ import annotations
@@ -97,7 +98,8 @@ def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int) -> tuple[np.nda
 def clip_triangles(positions: np.ndarray, varyings: np.ndarray, triangles: np.ndarray) -> Clipped:
     """Clip every triangle of an indexed list; trivially inside ones pass through untouched."""
     positions = np.ascontiguousarray(positions, dtype=F32)
-    varyings = np.ascontiguousarray(varyings, dtype=F32).reshape(positions.shape[0], -1)
+    varyings = np.ascontiguousarray(varyings, dtype=F32)
+    varyings = varyings.reshape(positions.shape[0], varyings.shape[-1] if varyings.ndim == 2 else -1)
     triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     codes = outcodes(positions)[triangles]  # (T, 3)
     any_out = codes[:, 0] | codes[:, 1] | codes[:, 2]

@@ -8,7 +8,9 @@ test and blending in primitive order. Shares nothing with the GLSL path but the 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -16,14 +18,16 @@ from ..back.numpy import evaluate
 from ..diagnostics import UsageError
 from ..frame import DrawPass, Frame, half_pixel_offset
 from ..ir import nodes as ir
-from .clip import clip_triangles, to_gl_depth
+from ..ir.module import Pass
+from .clip import Clipped, clip_triangles, to_gl_depth
 from .coverage import Quads, rasterize
-from .interpolate import quad_pixels, interpolate
+from .interpolate import interpolate, quad_pixels
 from .merge import Target, merge
 from .sampler import make_sample_fn
-from .setup import setup_triangles
+from .setup import Setup, setup_triangles
 
 F32 = np.float32
+T = TypeVar("T")
 FRAGMENT_CHUNK_QUADS = 1 << 16  # quads shaded per evaluator call (bounds memory on large frames)
 
 
@@ -32,10 +36,6 @@ class _Layout:
     """Where each interpolated semantic lives in the varying table."""
 
     fields: list[tuple[str, int, tuple[int, ...]]]  # semantic, first column, shape
-
-    @property
-    def width(self) -> int:
-        return sum(int(np.prod(shape)) if shape else 1 for _, _, shape in self.fields)
 
 
 def _varying_table(outputs: dict[str, np.ndarray], wanted: list[ir.Var]) -> tuple[np.ndarray, _Layout]:
@@ -68,7 +68,8 @@ def _rgba(color: np.ndarray | None, n: int) -> np.ndarray:
 
 
 class InterpBackend:
-    """Renders a Frame on the CPU; `timings` holds the seconds of the last frame per stage."""
+    """Renders a Frame on the CPU; `timings` holds the seconds of the last frame per stage (vertex; raster:
+    clipping, setup, coverage and interpolation; fragment: shading and sampling; merge: depth and blending)."""
 
     name = "interp"
 
@@ -83,61 +84,68 @@ class InterpBackend:
             self._draw(frame, draw, target)
         return target.image()
 
-    def _tick(self, part: str, since: float) -> float:
-        now = time.perf_counter()
-        self.timings[part] += now - since
-        return now
+    def _timed(self, part: str, fn: Callable[..., T], *args: Any) -> T:
+        start = time.perf_counter()
+        result = fn(*args)
+        self.timings[part] += time.perf_counter() - start
+        return result
 
     def _draw(self, frame: Frame, draw: DrawPass, target: Target) -> None:
         pass_ = draw.pass_
         if pass_.vertex is None or pass_.fragment is None:
-            raise UsageError(f"pass '{pass_.name}' has no {'vertex' if pass_.vertex is None else 'fragment'} "
-                             "program (run ffp.lower_pass first)")
-        width, height = frame.width, frame.height
-        t = time.perf_counter()
-
-        geometry = frame.geometry
-        vsamplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
-        n_vertices = next(iter(geometry.attributes.values())).shape[0] if geometry.attributes else 0
-        vres = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, vsamplers, count=n_vertices)
-        if "POSITION0" not in vres.outputs:
-            raise UsageError(f"vertex program of pass '{pass_.name}' writes no POSITION")
-        pos = vres.outputs["POSITION0"].astype(F32).copy()
-        ox, oy = half_pixel_offset(frame)
-        pos[:, 0] = pos[:, 0] + ox * pos[:, 3]
-        pos[:, 1] = pos[:, 1] + oy * pos[:, 3]
-        varyings, layout = _varying_table(vres.outputs, pass_.fragment.inputs)
-        t = self._tick("vertex", t)
-
-        clipped = clip_triangles(to_gl_depth(pos), varyings, geometry.indices)
-        setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, width, height,
-                                pass_.render.cull_mode, clipped.first_new)
-        quads = rasterize(setup, width, height)
-        t = self._tick("raster", t)
-
+            missing = "vertex" if pass_.vertex is None else "fragment"
+            raise UsageError(f"pass '{pass_.name}' has no {missing} program (run ffp.lower_pass first)")
+        pos, varyings, layout = self._timed("vertex", _vertex_stage, frame, draw)
+        clipped, setup, quads = self._timed("raster", _raster_stage, frame, pass_, pos, varyings)
         fsamplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=True) for s in pass_.fragment.samplers}
-        pixels, prims, depths, colors = [], [], [], []
+        fragments = []
         for start in range(0, quads.count, FRAGMENT_CHUNK_QUADS):
             part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))
-            t = self._tick("fragment", t)
-            tri = np.repeat(part.tri, 4)
-            px, py = quad_pixels(part)
-            depth, values = interpolate(setup, tri, px, py, clipped.varyings)
-            inputs = {sem: values[:, col:col + (int(np.prod(shape)) if shape else 1)].reshape((-1, *shape))
-                      for sem, col, shape in layout.fields}
-            inputs["VPOS0"] = np.stack([px, height - 1 - py], axis=1).astype(F32)
-            t = self._tick("raster", t)
-            fres = evaluate(pass_.fragment, inputs, draw.uniforms, fsamplers, count=tri.size)
-            color = _rgba(fres.outputs.get("COLOR0"), tri.size)
+            tri, px, py, depth, inputs = self._timed("raster", _fragment_inputs, frame, setup, clipped, layout, part)
+            fres = self._timed("fragment", evaluate, pass_.fragment, inputs, draw.uniforms, fsamplers, tri.size)
             live = part.mask.reshape(-1)
             if fres.killed is not None:
                 live = live & ~fres.killed
-            pixels.append((py * width + px)[live])
-            prims.append(tri[live])
-            depths.append(depth[live])
-            colors.append(color[live])
-        t = self._tick("fragment", t)
-        if pixels:
-            merge(target, np.concatenate(pixels), np.concatenate(prims), np.concatenate(depths),
-                  np.concatenate(colors), pass_.render)
-        self._tick("merge", t)
+            color = _rgba(fres.outputs.get("COLOR0"), tri.size)
+            fragments.append(((py * frame.width + px)[live], tri[live], depth[live], color[live]))
+        if fragments:
+            pixel, prim, depth, color = (np.concatenate(column) for column in zip(*fragments, strict=True))
+            self._timed("merge", merge, target, pixel, prim, depth, color, pass_.render)
+
+
+def _vertex_stage(frame: Frame, draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout]:
+    """Clip positions with the half-pixel offset applied, and the varying table the fragment program reads."""
+    pass_ = draw.pass_
+    assert pass_.vertex is not None and pass_.fragment is not None
+    geometry = frame.geometry
+    samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
+    n = next(iter(geometry.attributes.values())).shape[0] if geometry.attributes else 0
+    res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=n)
+    if "POSITION0" not in res.outputs:
+        raise UsageError(f"vertex program of pass '{pass_.name}' writes no POSITION")
+    pos = res.outputs["POSITION0"].astype(F32).copy()
+    ox, oy = half_pixel_offset(frame)
+    pos[:, 0] = pos[:, 0] + ox * pos[:, 3]
+    pos[:, 1] = pos[:, 1] + oy * pos[:, 3]
+    varyings, layout = _varying_table(res.outputs, pass_.fragment.inputs)
+    return pos, varyings, layout
+
+
+def _raster_stage(frame: Frame, pass_: Pass, pos: np.ndarray,
+                  varyings: np.ndarray) -> tuple[Clipped, Setup, Quads]:
+    clipped = clip_triangles(to_gl_depth(pos), varyings, frame.geometry.indices)
+    setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, frame.width, frame.height,
+                            pass_.render.cull_mode, clipped.first_new)
+    return clipped, setup, rasterize(setup, frame.width, frame.height)
+
+
+def _fragment_inputs(frame: Frame, setup: Setup, clipped: Clipped, layout: _Layout,
+                     part: Quads) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+    """Per invocation (4 per quad): triangle, pixel, depth and the fragment program's inputs by semantic."""
+    tri = np.repeat(part.tri, 4)
+    px, py = quad_pixels(part)
+    depth, values = interpolate(setup, tri, px, py, clipped.varyings)
+    inputs = {sem: values[:, col:col + (int(np.prod(shape)) if shape else 1)].reshape((-1, *shape))
+              for sem, col, shape in layout.fields}
+    inputs["VPOS0"] = np.stack([px, frame.height - 1 - py], axis=1).astype(F32)  # D3D pixel (x, y down)
+    return tri, px, py, depth, inputs

@@ -46,6 +46,17 @@ def build_mips(level0: np.ndarray) -> list[np.ndarray]:
     return levels
 
 
+def fast_log2(x: np.ndarray) -> np.ndarray:
+    """log2 with the mantissa's log replaced by the chord: for x = m * 2**e, m in [1, 2): e + (m - 1).
+    Exact at powers of two, monotonic; 0 and negatives give -inf, NaN stays NaN."""
+    x = np.asarray(x, dtype=F32)
+    m, e = np.frexp(x)  # x = m * 2**e with m in [0.5, 1)
+    with np.errstate(invalid="ignore"):
+        out = (e.astype(F32) - F32(1)) + (F32(2) * m - F32(1))
+    out = np.where(x > 0, out, F32(-np.inf))
+    return np.where(np.isnan(x), F32(np.nan), np.where(np.isinf(x), F32(np.inf), out)).astype(F32)
+
+
 def address(i: np.ndarray, n: int, mode: int) -> tuple[np.ndarray, np.ndarray | None]:
     """Map integer texel indices into [0, n); the second result marks BORDER taps that read the border colour."""
     if mode == TADDRESS["WRAP"]:
@@ -117,7 +128,13 @@ class Sampler:
     # ------------------------------------------------------------------ level of detail
 
     def lod(self, uv: np.ndarray, quads: bool) -> np.ndarray:
-        """lambda = log2(max(|dUV/dx * size|, |dUV/dy * size|)) per quad, or 0 without quads."""
+        """lambda ~ log2(max(|dUV/dx * size|, |dUV/dy * size|)) per quad, or 0 without quads.
+
+        Computed as llvmpipe does: half the piecewise-linear log2 (`fast_log2`) of the larger squared length.
+        It equals the exact log2 wherever a decision is taken (the sign for min/mag, the half-integers for
+        POINT mips, since both are exact at powers of two) and differs only in the trilinear weight, where it
+        matched llvmpipe within 1 LSB on a receding plane (the exact log2 was up to 5 LSB off).
+        """
         n = uv.shape[0]
         if not quads or n % 4 or not self.levels:
             return np.zeros(n, dtype=F32)
@@ -125,10 +142,8 @@ class Sampler:
         q = uv.reshape(-1, 4, 2)
         dx = (q[:, 1] - q[:, 0]) * size
         dy = (q[:, 2] - q[:, 0]) * size
-        rho = np.maximum(np.sqrt((dx * dx).sum(axis=1)), np.sqrt((dy * dy).sum(axis=1)))
-        with np.errstate(divide="ignore"):
-            lam = np.log2(rho).astype(F32)
-        return np.repeat(lam, 4)
+        rho2 = np.maximum((dx * dx).sum(axis=1), (dy * dy).sum(axis=1)).astype(F32)
+        return np.repeat(F32(0.5) * fast_log2(rho2), 4)
 
     def sample(self, coord: np.ndarray, mode: str = "plain", quads: bool = False) -> np.ndarray:
         """RGBA (N, 4) float32 for coordinates (N, 2) or (N, 4) in a Sample mode ('plain', 'proj', 'bias', 'lod')."""

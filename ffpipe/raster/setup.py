@@ -25,8 +25,8 @@ class Setup:
 
     `vertices` (T, 3) index the vertex pool; `fixed` (T, 3, 2) int64 snapped window coordinates in the frame
     where pixel (i, j) is sampled at (256 i, 256 j); `window` (T, 3, 2) float32 window coordinates; `depth`
-    (T, 3) window depth in [0, 1] (D3D z/w); `inv_w` (T, 3) 1/w; `prims` (T,) the source primitive; `ccw_on_screen` (T,) whether the
-    D3D-screen winding was counter-clockwise (the back faces under the default cull mode).
+    (T, 3) window depth in [0, 1] (D3D z/w); `inv_w` (T, 3) 1/w; `prims` (T,) the source primitive;
+    `ccw_on_screen` (T,) whether the viewer saw it counter-clockwise (back faces under the default cull mode).
     """
 
     vertices: np.ndarray

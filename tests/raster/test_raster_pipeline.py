@@ -140,20 +140,22 @@ def test_depth_disabled_or_unwritten_lets_the_later_primitive_through():
     assert tuple(_two_triangles(0.2, 0.7, rs(z_write=False))[:2]) == (0, 255)
 
 
-def test_second_pass_with_equal_depth_func_draws_over_the_first():
+def _two_passes(second_func):
     size = (8, 8)
     pos = window_to_clip([(0, 0), (8, 0), (0, 8)], size, z=0.37)
     first = draw_pass(rs())
-    second = draw_pass(rs(z_func=CMP["EQUAL"]))
-    f = frame(pos, [0, 1, 2], size=size, attributes={"COLOR0": [RED] * 3}, passes=[first, second])
-    # Both passes read the same COLOR0; make pass 2 add green through blending ONE/ONE.
-    second.pass_.render.alpha_blend = True
-    second.pass_.render.src_blend = 2
-    second.pass_.render.dest_blend = 2
+    second = draw_pass(rs(z_func=second_func, alpha_blend=True, src_blend=2, dest_blend=2))  # ONE, ONE
+    f = frame(pos, [0, 1, 2], size=size, attributes={"COLOR0": [(0.5, 0, 0, 0.5)] * 3}, passes=[first, second])
     img = render(f)
-    assert tuple(img[7, 0]) == (255, 0, 0, 255)  # red + red saturates; drawn, so EQUAL passed
-    img_bg = img[0, 7]
-    assert tuple(img_bg) == (0, 0, 0, 255)
+    assert tuple(img[0, 7]) == (0, 0, 0, 255)  # outside the triangle: clear colour
+    return tuple(int(c) for c in img[7, 0])
+
+
+def test_second_pass_over_the_same_geometry_passes_an_equal_depth_test():
+    # Pass 1 stores 0.5 -> 128; pass 2 adds 0.5 to 128/255 -> saturates to 255 only if its fragments pass.
+    assert _two_passes(CMP["EQUAL"]) == (255, 0, 0, 255)
+    assert _two_passes(CMP["LESSEQUAL"]) == (255, 0, 0, 255)
+    assert _two_passes(CMP["LESS"]) == (128, 0, 0, 128)
 
 
 # ----------------------------------------------------------------- blending and write mask
@@ -270,3 +272,37 @@ def test_vertex_stage_outputs_reach_the_fragment_stage_by_semantic():
                        fragment=fs))
     assert tuple(img[3, 0]) == (0, 0, 255, 255)
     assert passthrough_vertex({"COLOR0": Type("float", (4,))}).outputs[1].semantic == "COLOR0"
+
+
+def test_clipping_at_the_near_plane_keeps_interpolated_values():
+    # Vertex 0 lies in front of the near plane (z < 0) but w > 0, so the attribute function over the screen
+    # is the unclipped triangle's: compute it by hand from the original vertices at every pixel.
+    size = (16, 16)
+    pos = np.array([[-0.8, -0.8, -0.3, 1.0], [1.6, -1.2, 1.0, 2.0], [-0.5, 1.8, 1.0, 2.0]], np.float32)
+    red = np.array([0.0, 1.0, 0.25])
+    colors = [[r, 0, 0, 1] for r in red]
+    gl = render(frame(pos, [0, 1, 2], size=size, attributes={"COLOR0": colors}, clear=(0, 0, 1, 0)))[::-1]
+    win = (pos[:, :2] / pos[:, 3:4] + 1) * 8
+    m = np.array([win[1] - win[0], win[2] - win[0]]).T
+    inside_clipped, inside_drawn = 0, 0
+    for j in range(16):
+        for i in range(16):
+            b1, b2 = np.linalg.solve(m, np.array([i + 0.5, j + 0.5]) - win[0])
+            b = np.array([1 - b1 - b2, b1, b2])
+            if b.min() < 0.02:  # outside or too near an edge to call
+                continue
+            depth = b @ (pos[:, 2] / pos[:, 3])
+            covered = gl[j, i, 3] == 255
+            if depth < -0.02:
+                assert not covered, (i, j)  # in front of the near plane: clipped away
+                inside_clipped += 1
+            elif depth > 0.02:
+                q = b / pos[:, 3]
+                assert covered and abs(int(gl[j, i, 0]) - (q / q.sum()) @ red * 255) <= 1.0, (i, j)
+                inside_drawn += 1
+    assert inside_clipped > 3 and inside_drawn > 10
+
+
+def test_empty_geometry_draws_nothing():
+    f = frame(np.zeros((0, 4)), np.zeros((0,), np.int32), size=(4, 4), clear=(0.2, 0.2, 0.2, 1))
+    assert np.all(render(f) == np.array([51, 51, 51, 255]))

@@ -7,7 +7,7 @@ import pytest
 
 from ffpipe.frame import BoundSampler, TextureImage
 from ffpipe.ir.module import SamplerState
-from ffpipe.raster.sampler import Sampler, build_mips, make_sample_fn
+from ffpipe.raster.sampler import Sampler, build_mips, fast_log2, make_sample_fn
 
 WRAP, MIRROR, CLAMP, BORDER, MIRRORONCE = 1, 2, 3, 4, 5
 POINT, LINEAR = 1, 2
@@ -136,6 +136,13 @@ def test_point_mip_rounds_and_linear_mip_blends():
     assert mip_red(step, mip=LINEAR) == [pytest.approx(25.0, abs=0.01)] * 4
     # lambda = log2(3.4) = 1.77: POINT -> level 2
     assert mip_red(3.4, mip=POINT) == [30] * 4
+
+
+def test_trilinear_weight_uses_llvmpipes_piecewise_linear_log2():
+    # rho^2 = 12 = 1.5 * 2^3: fast_log2 = 3 + 0.5 = 3.5, lambda = 1.75 (the exact log2 would give 1.792):
+    # levels 1 and 2 blended 0.25 / 0.75: 0.25 * 20 + 0.75 * 30 = 27.5
+    assert mip_red(np.sqrt(12.0), mip=LINEAR) == [pytest.approx(27.5, abs=0.01)] * 4
+    assert fast_log2(np.array([1.0, 8.0, 12.0, 0.75], np.float32)).tolist() == [0.0, 3.0, 3.5, -0.5]
 
 
 def test_lod_bias_state_bias_mode_and_explicit_lod():
