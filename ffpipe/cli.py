@@ -167,6 +167,26 @@ def cmd_bench(args: argparse.Namespace, diag: Diagnostics) -> int:
     return EXIT_OK
 
 
+def cmd_conform(args: argparse.Namespace, diag: Diagnostics) -> int:
+    from .conform.cases import default_sweep
+    from .conform.run import run_sweep, summary_table
+
+    cases = [c for c in default_sweep(quick=args.quick) if args.only is None or args.only.lower() in
+             f"{c.group} {c.name}".lower()]
+    if not cases:
+        raise UsageError(f"no conformance case matches --only '{args.only}'")
+    sweep = run_sweep(cases, api.backend("gpu"), api.backend("interp"), progress=not args.json,
+                      out_dir=Path(args.output), batch_size=args.batch)
+    if args.json:
+        print(json.dumps(sweep.to_dict(), indent=2))
+    else:
+        print(summary_table(sweep))
+        for item in sweep.to_dict()["failures"][:20]:
+            print(f"FAIL {item['case']}: |diff| {item['max_diff']} (gpu {item['gpu']}, interp {item['interp']})"
+                  f"\n     {item['command']}")
+    return EXIT_FAIL if sweep.failed else EXIT_OK
+
+
 def cmd_demo(args: argparse.Namespace, diag: Diagnostics) -> int:
     from .demo import run_demo
 
@@ -229,6 +249,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--frames", type=int, default=5)
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=cmd_bench)
+
+    p = sub.add_parser("conform", help="sweep texture-stage states on both back ends and compare")
+    p.add_argument("--quick", action="store_true", help="a seventh of the single-op cases, a tenth of the chains")
+    p.add_argument("--only", metavar="TEXT", help="only cases whose op or name contains TEXT (e.g. LERP)")
+    p.add_argument("--json", action="store_true", help="print one JSON object (no progress bar)")
+    p.add_argument("-o", "--output", default="out/conform", help="where failing cases are written as .fx")
+    p.add_argument("--batch", type=int, default=96, help="cases drawn by one merged program")
+    p.set_defaults(run=cmd_conform)
     return top
 
 

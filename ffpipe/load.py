@@ -27,6 +27,17 @@ def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bo
         effect = yaml_front.parse_file(file, diag)
     else:
         effect = front.parse_file(file, diag)
+    return lower_effect(effect, diag)
+
+
+def load_text(text: str, path: str = "<string>", *, diagnostics: Diagnostics | None = None) -> Effect:
+    """Like `load`, for .fx text held in memory (`path` names it in messages)."""
+    diag = diagnostics if diagnostics is not None else Diagnostics()
+    return lower_effect(front.parse_text(text, path, diag), diag)
+
+
+def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:
+    """Lower every pass's fixed-function state into IR and validate the programs."""
     for technique in effect.techniques:
         for pass_ in technique.passes:
             ffp.lower_pass(effect, pass_, diag)

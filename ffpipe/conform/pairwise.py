@@ -3,49 +3,48 @@
 from __future__ import annotations
 
 import itertools
-import random
 from collections.abc import Sequence
 
+import numpy as np
 
-def all_pairs(parameters: Sequence[Sequence[object]], seed: int = 0, candidates: int = 24) -> list[tuple]:
+
+def all_pairs(parameters: Sequence[Sequence[object]], seed: int = 0, candidates: int = 8) -> list[tuple]:
     """Rows covering every (parameter i = a, parameter j = b) pair at least once.
 
-    Greedy in the AETG style: each new row is the best of `candidates` random completions of an uncovered
-    pair, scored by how many uncovered pairs it covers. Deterministic for a given seed.
+    Greedy in the AETG style: each new row starts from the first uncovered pair, the other parameters are
+    chosen one at a time for the most uncovered pairs they complete, best of `candidates` random orders.
+    `uncovered[i][j]` is a boolean matrix over the values of parameters i and j (i != j, both directions
+    kept in step). Deterministic for a given seed.
     """
-    rng = random.Random(seed)
-    n = len(parameters)
-    uncovered = {(i, a, j, b)
-                 for i, j in itertools.combinations(range(n), 2)
-                 for a in range(len(parameters[i])) for b in range(len(parameters[j]))}
-    rows: list[tuple[int, ...]] = []
-    while uncovered:
-        i, a, j, b = min(uncovered)
+    rng = np.random.default_rng(seed)
+    sizes = [len(p) for p in parameters]
+    n = len(sizes)
+    uncovered = {(i, j): np.ones((sizes[i], sizes[j]), bool) for i in range(n) for j in range(n) if i != j}
+    rows: list[list[int]] = []
+    while True:
+        start = next(((i, j) for i, j in itertools.combinations(range(n), 2) if uncovered[i, j].any()), None)
+        if start is None:
+            break
+        i, j = start
+        a, b = map(int, np.argwhere(uncovered[i, j])[0])
         best, best_score = None, -1
         for _ in range(candidates):
-            row = [rng.randrange(len(p)) for p in parameters]
+            row = [-1] * n
             row[i], row[j] = a, b
-            for k in rng.sample(range(n), n):  # improve one parameter at a time
-                if k in (i, j):
+            for k in rng.permutation(n):
+                if row[k] >= 0:
                     continue
-                row[k] = max(range(len(parameters[k])), key=lambda v, k=k: _gain(row, k, v, uncovered))
-            score = _covered(row, uncovered)
+                gain = np.zeros(sizes[k], int)
+                for m in range(n):
+                    if row[m] >= 0:
+                        gain += uncovered[k, m][:, row[m]]
+                best_values = np.flatnonzero(gain == gain.max())
+                row[k] = int(rng.choice(best_values))
+            score = sum(int(uncovered[p, q][row[p], row[q]]) for p, q in itertools.combinations(range(n), 2))
             if score > best_score:
                 best, best_score = row, score
         assert best is not None
-        rows.append(tuple(best))
-        uncovered -= _pairs(best)
+        for p, q in itertools.permutations(range(n), 2):
+            uncovered[p, q][best[p], best[q]] = False
+        rows.append(best)
     return [tuple(parameters[k][v] for k, v in enumerate(row)) for row in rows]
-
-
-def _pairs(row: Sequence[int]) -> set[tuple[int, int, int, int]]:
-    return {(i, row[i], j, row[j]) for i, j in itertools.combinations(range(len(row)), 2)}
-
-
-def _covered(row: Sequence[int], uncovered: set) -> int:
-    return len(_pairs(row) & uncovered)
-
-
-def _gain(row: list[int], k: int, v: int, uncovered: set) -> int:
-    return sum(((min(k, m), row[m] if m < k else v, max(k, m), v if m < k else row[m]) in uncovered)
-               for m in range(len(row)) if m != k)

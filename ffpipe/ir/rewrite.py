@@ -1,0 +1,27 @@
+"""Generic IR rewriting: copy statements with some variables replaced by others."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+
+from .nodes import Expr, Stmt, Var
+
+
+def substitute(node: object, mapping: Mapping[Var, Var]) -> object:
+    """A copy of `node` (an Expr, a Stmt, or a list/tuple of them) in which every Var in `mapping` is replaced.
+
+    Vars not in the mapping are kept as they are (identity), so two substituted copies of one program share
+    only what the mapping names.
+    """
+    if isinstance(node, Var):
+        return mapping.get(node, node)
+    if isinstance(node, list):
+        return [substitute(n, mapping) for n in node]
+    if isinstance(node, tuple):
+        return tuple(substitute(n, mapping) for n in node)
+    if isinstance(node, (Expr, Stmt)) and dataclasses.is_dataclass(node):
+        changes = {f.name: substitute(getattr(node, f.name), mapping)
+                   for f in dataclasses.fields(node) if f.name != "span"}
+        return dataclasses.replace(node, **changes)
+    return node

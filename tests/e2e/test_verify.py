@@ -1,0 +1,80 @@
+"""`verify` end to end on llvmpipe: every shipped effect passes, and deliberately broken renders fail."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from ffpipe import api
+from ffpipe.load import load
+from ffpipe.resources import effects_dir
+
+from .conftest import EFFECT_FILES, require_gl
+
+
+@pytest.mark.parametrize("name", EFFECT_FILES)
+def test_every_shipped_effect_verifies_at_256(name):
+    require_gl()
+    results = api.verify(load(effects_dir() / name), api.RenderOptions(size=(256, 256)))
+    assert results
+    for r in results:
+        c = r.comparison
+        assert c.verdict == "pass", (r.technique, c.reasons)
+        assert c.coverage_mismatch["pixels"] == 0
+        assert max(c.max_abs_diff.values()) <= 4
+
+
+def test_velvet_verifies_at_512_with_exact_coverage():
+    require_gl()
+    r = api.verify(load(effects_dir() / "velvet.fx"),
+                   api.RenderOptions(technique="SteelVelvet", size=(512, 512)))[0]
+    assert r.comparison.verdict == "pass"
+    assert r.comparison.coverage_mismatch["pixels"] == 0
+    assert max(r.comparison.max_abs_diff.values()) <= 4
+    assert "llvmpipe" in r.meta["renderer"]
+
+
+def test_verify_fails_when_the_glsl_drops_the_x4_of_modulate4x(monkeypatch):
+    require_gl()
+    import ffpipe.gpu.backend as gpu_backend
+
+    real_emit = gpu_backend.emit_pass
+
+    def emit_without_x4(pass_, target):
+        glsl = real_emit(pass_, target)
+        assert "4.0 * (" in glsl.fragment
+        return dataclasses.replace(glsl, fragment=glsl.fragment.replace("4.0 * (", "("))
+
+    monkeypatch.setattr(gpu_backend, "emit_pass", emit_without_x4)
+    r = api.verify(load(effects_dir() / "velvet.fx"),
+                   api.RenderOptions(technique="SteelVelvet", size=(128, 128)))[0]
+    c = r.comparison
+    assert c.verdict == "fail"
+    assert c.over_interior > 1000
+    # The failing pixels are exactly where the GPU image differs by more than the threshold.
+    diff = np.abs(r.gpu.astype(int) - r.interp.astype(int)).max(axis=-1)
+    assert np.array_equal(c.over, diff > c.threshold)
+    # Without the x4, colour is a quarter of the interpreter's wherever nothing saturates.
+    lit = (r.interp[..., 0] > 40) & (r.interp[..., 0] < 200) & c.coverage_gpu
+    ratio = r.gpu[..., 0][lit].astype(float) / r.interp[..., 0][lit]
+    assert np.median(ratio) == pytest.approx(0.25, abs=0.03)
+
+
+def test_verify_fails_when_the_interpreter_image_is_altered(monkeypatch):
+    require_gl()
+    from ffpipe.raster import InterpBackend
+
+    real_render = InterpBackend.render
+
+    def altered(self, frame):
+        image = real_render(self, frame).copy()
+        image[60:64, 60:64, 1] ^= 0x40  # a 4x4 block in the middle of the torus, 64 LSB off
+        return image
+
+    monkeypatch.setattr(InterpBackend, "render", altered)
+    r = api.verify(load(effects_dir() / "velvet.fx"),
+                   api.RenderOptions(technique="ColorOnly", size=(128, 128), mesh="sphere"))[0]
+    assert r.comparison.verdict == "fail"
+    assert np.argwhere(r.comparison.over).tolist() == [[y, x] for y in range(60, 64) for x in range(60, 64)]
