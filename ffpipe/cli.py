@@ -39,7 +39,17 @@ def _pairs(items: list[str], flag: str) -> dict[str, str]:
 def _color(text: str) -> tuple[float, float, float, float]:
     from .scene.values import parse_d3dcolor
 
-    return parse_d3dcolor(text)
+    try:
+        return parse_d3dcolor(text, "clear colour")
+    except UsageError as err:
+        raise argparse.ArgumentTypeError(err.message) from None
+
+
+def _color_option(text: str, flag: str) -> tuple[float, float, float, float]:
+    try:
+        return _color(text)
+    except argparse.ArgumentTypeError as err:
+        raise UsageError(f"{flag}: {err}") from None
 
 
 def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512") -> None:
@@ -56,6 +66,7 @@ def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512
                    help="d3d9: move pixel centres as Direct3D 9 does (default); gl: leave GL's")
     p.add_argument("--clear", type=_color, default=(0.0, 0.0, 0.0, 1.0), metavar="0xAARRGGBB",
                    help="clear colour (default opaque black)")
+    p.add_argument("--time", type=float, default=0.0, metavar="SECONDS", help="value of the TIME semantic")
     p.add_argument("--strict", action="store_true", help="treat warnings as errors")
 
 
@@ -63,7 +74,7 @@ def _options(args: argparse.Namespace) -> api.RenderOptions:
     return api.RenderOptions(technique=args.technique, pass_name=args.pass_name, mesh=args.mesh,
                              size=args.size, sets=_pairs(args.sets, "--set"),
                              textures=_pairs(args.textures, "--texture"), pixel_center=args.pixel_center,
-                             clear_color=args.clear)
+                             clear_color=args.clear, time=args.time)
 
 
 def _load(args: argparse.Namespace, diag: Diagnostics):
@@ -110,6 +121,8 @@ def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
                                                           "verdict": _overall(results)}, indent=2))
     else:
         for r in results:
+            if len(results) > 1:
+                print(f"== technique {r.technique} ({', '.join(r.passes)})")
             print(summary_text(r.comparison, r.meta))
     return EXIT_FAIL if _overall(results) == "fail" else EXIT_OK
 
@@ -132,15 +145,15 @@ def cmd_compare(args: argparse.Namespace, diag: Diagnostics) -> int:
         raise UsageError(f"the images differ in size: {args.a} is {a.shape[1]}x{a.shape[0]}, "
                          f"{args.b} is {b.shape[1]}x{b.shape[0]}")
     if args.background:
-        background = _color(args.background)
+        background = _color_option(args.background, "--background")
     elif np.array_equal(a[0, 0], b[0, 0]):
         background = tuple(float(c) / 255 for c in a[0, 0])  # the corner both images agree on
     else:
         background = None
-    comparison = compare_images(a, b, threshold=args.threshold or api.DEFAULT_THRESHOLD,
+    given = args.threshold is not None
+    comparison = compare_images(a, b, threshold=args.threshold if given else api.DEFAULT_THRESHOLD,
                                 background=background, exact_coverage=False,
-                                threshold_reason="set with --threshold" if args.threshold else
-                                api.THRESHOLD_REASON)
+                                threshold_reason="set with --threshold" if given else api.THRESHOLD_REASON)
     meta = {"a": args.a, "b": args.b, "renderer": "images given by the user",
             "labels": [Path(args.a).name, Path(args.b).name]}
     if args.report:
@@ -241,7 +254,6 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--threshold", type=int, metavar="LSB")
     p.add_argument("--background", metavar="0xAARRGGBB",
                    help="background colour, to tell covered pixels (default: the corner pixel if both agree)")
-    p.add_argument("--strict", action="store_true")
     p.set_defaults(run=cmd_compare)
 
     p = sub.add_parser("bench", help="time one frame on each back end")

@@ -9,8 +9,6 @@ from .diagnostics import Diagnostics, UsageError
 from .ir import validate
 from .ir.module import Effect
 
-YAML_SUFFIXES = (".yaml", ".yml")
-
 
 def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bool = False) -> Effect:
     """The effect at `path` (.fx, or .yaml/.yml) with every pass lowered and validated.
@@ -21,12 +19,7 @@ def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bo
     file = Path(path)
     if not file.is_file():
         raise UsageError(f"no such effect file: {file}")
-    if file.suffix.lower() in YAML_SUFFIXES:
-        from .front import yaml_front
-
-        effect = yaml_front.parse_file(file, diag)
-    else:
-        effect = front.parse_file(file, diag)
+    effect = front.parse_file(file, diag)  # .yaml/.yml go to the YAML front end
     return lower_effect(effect, diag)
 
 

@@ -37,7 +37,7 @@ from . import ops
 from .chain import TA, Stage
 from .read import PassStates
 from .samplers import STAGE_SAMPLER
-from .states import ENUMS, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, TTFF_PROJECTED
+from .states import ENUMS, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, TTFF_PROJECTED, enum_name
 
 CMP = ENUMS["CMP"]
 # Discard when the alpha test fails: the comparison that is true exactly when `a FUNC ref` is false.
@@ -321,7 +321,7 @@ class StageLowering:
             self.f.emit(Comment(st.describe("color"), st.color_span or st.span))
             if not st.is_bump and st.color.op != ops.DOTPRODUCT3:
                 text = st.describe("alpha") if st.alpha_active else \
-                    f"stage {st.index}: AlphaOp = DISABLE (alpha passes through)"
+                    f"stage {st.index}: AlphaOp = {enum_name('TOP', st.alpha.op)} (alpha passes through)"
                 self.f.emit(Comment(text, st.alpha_span or st.span))
             tex = self.sample(st, bump) if st.samples else None
             if premodulate is not None:

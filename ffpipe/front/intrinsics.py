@@ -93,16 +93,19 @@ def _unary(site: CallSite, args: list[Expr]) -> Expr:
     return Call(site.name, (a,), a.type)
 
 
+def _same_shape_floats(site: CallSite, args: list[Expr], count: int, name: str) -> list[Expr]:
+    """`count` float arguments of one shape, scalars broadcast (`name` is the function the user sees)."""
+    site.arity(args, count)
+    return match_shapes(site.floats(args), site.span, site.diagnostics, f"'{name}'", broadcast=True)
+
+
 def _componentwise(site: CallSite, args: list[Expr]) -> Expr:
-    site.arity(args, COMPONENTWISE[site.name])
-    args = match_shapes(site.floats(args), site.span, site.diagnostics, f"'{site.name}'", broadcast=True)
+    args = _same_shape_floats(site, args, COMPONENTWISE[site.name], site.name)
     return Call(site.name, tuple(args), args[0].type)
 
 
 def _dot(site: CallSite, args: list[Expr]) -> Expr:
-    site.arity(args, 2)
-    args = match_shapes(site.floats(args), site.span, site.diagnostics, "'dot'", broadcast=True)
-    return Call("dot", tuple(args), FLOAT)
+    return Call("dot", tuple(_same_shape_floats(site, args, 2, "dot")), FLOAT)
 
 
 def _cross(site: CallSite, args: list[Expr]) -> Expr:
@@ -118,9 +121,7 @@ def _length(site: CallSite, args: list[Expr]) -> Expr:
 
 
 def _distance(site: CallSite, args: list[Expr]) -> Expr:
-    site.arity(args, 2)
-    args = match_shapes(site.floats(args), site.span, site.diagnostics, "'distance'", broadcast=True)
-    return Call("distance", tuple(args), FLOAT)
+    return Call("distance", tuple(_same_shape_floats(site, args, 2, "distance")), FLOAT)
 
 
 def _reflect(site: CallSite, args: list[Expr]) -> Expr:

@@ -11,8 +11,10 @@ from ..ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateVal
 from ..ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
 from ..ir.types import FLOAT4, Type
 from . import ast
-from .program import GlobalEnv, HlslLowerer, ProgramBuilder, Scope, StructType, referenced_vars
+from .context import GlobalEnv, ProgramBuilder, Scope
+from .program import HlslLowerer, referenced_vars
 from .state_values import StateResolver
+from .structs import StructType
 
 VERTEX_PROFILES = ("vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0")
 PIXEL_PROFILES = ("ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0")

@@ -49,7 +49,8 @@ _runtime: _Runtime | None = None
 def runtime() -> _Runtime:
     global _runtime
     if _runtime is None:
-        _runtime = _Runtime()
+        with get_context():  # the runtime's objects belong to our context, whatever else is current
+            _runtime = _Runtime()
     return _runtime
 
 
@@ -64,10 +65,16 @@ class GpuBackend:
     @property
     def renderer(self) -> str:
         """GL_RENDERER of the context, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)'."""
-        return str(runtime().ctx.info["GL_RENDERER"])
+        rt = runtime()
+        with rt.ctx:
+            return str(rt.ctx.info["GL_RENDERER"])
 
     def render(self, frame: Frame) -> np.ndarray:
         rt = runtime()
+        with rt.ctx:  # make our context current: another one (a test's, a library's) may have been made since
+            return self._render(rt, frame)
+
+    def _render(self, rt: _Runtime, frame: Frame) -> np.ndarray:
         t0 = time.perf_counter()
         width, height = frame.size
         if width <= 0 or height <= 0:

@@ -3,15 +3,21 @@ llvmpipe sets up its plane equations), perspective-corrected for varyings, linea
 
 Helper pixels of a quad get the same formulas outside the triangle (extrapolation), which is what makes their
 texture coordinates usable for derivatives.
+
+Everything that depends only on the triangle (its float64 window frame, depth, 1/w and corner varyings) is
+set up once per draw in `Planes`; per invocation only the pixel-dependent arithmetic runs, on 1-D arrays.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from .coverage import Quads
 from .setup import Setup
 
+F64 = np.float64
 QUAD_DX = np.array([0, 1, 0, 1])
 QUAD_DY = np.array([0, 0, 1, 1])
 
@@ -21,34 +27,88 @@ def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
     return ((quads.x[:, None] + QUAD_DX).reshape(-1), (quads.y[:, None] + QUAD_DY).reshape(-1))
 
 
-def barycentrics(setup: Setup, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-    """Screen-space weights (N, 3) of the triangle's vertices at pixel centres (px + 0.5, py + 0.5)."""
-    win = setup.window[tri].astype(np.float64)  # (N, 3, 2)
+@dataclass
+class Planes:
+    """Per triangle of a Setup (T,): vertex 0's window position `x0`, `y0`, the edge vectors to vertices 1
+    and 2, the doubled area (never 0), all float64; window depth `z` and `inv_w` (3, T) float64; the corner
+    varyings `corners` (T, 3, K) float32."""
+
+    x0: np.ndarray
+    y0: np.ndarray
+    dx1: np.ndarray
+    dy1: np.ndarray
+    dx2: np.ndarray
+    dy2: np.ndarray
+    area: np.ndarray
+    z: np.ndarray
+    inv_w: np.ndarray
+    corners: np.ndarray
+
+
+def planes(setup: Setup, varyings: np.ndarray | None = None) -> Planes:
+    """Set up every triangle's interpolation once; `varyings` is the vertex pool's (P, K) table (None: no
+    varyings, K = 0)."""
+    win = setup.window.astype(F64)  # (T, 3, 2)
     x0, y0 = win[:, 0, 0], win[:, 0, 1]
     dx1, dy1 = win[:, 1, 0] - x0, win[:, 1, 1] - y0
     dx2, dy2 = win[:, 2, 0] - x0, win[:, 2, 1] - y0
     area = dx1 * dy2 - dx2 * dy1
     area = np.where(area == 0.0, 1e-30, area)  # float area can vanish where the snapped one did not
-    sx = px + 0.5 - x0
-    sy = py + 0.5 - y0
+    if varyings is None:
+        corners = np.zeros((*setup.vertices.shape, 0), dtype=np.float32)
+    else:
+        corners = np.take(varyings, setup.vertices, axis=0).astype(np.float32, copy=False)
+    return Planes(x0, y0, dx1, dy1, dx2, dy2, area, np.ascontiguousarray(setup.depth.T, dtype=F64),
+                  np.ascontiguousarray(setup.inv_w.T, dtype=F64), corners)
+
+
+def _weights(p: Planes, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> tuple[np.ndarray, np.ndarray,
+                                                                                   np.ndarray]:
+    """Screen-space weights (b0, b1, b2), each (N,) float64, at pixel centres (px + 0.5, py + 0.5)."""
+    sx = (px + 0.5) - np.take(p.x0, tri)
+    sy = (py + 0.5) - np.take(p.y0, tri)
+    dx1, dy1, dx2, dy2 = (np.take(a, tri) for a in (p.dx1, p.dy1, p.dx2, p.dy2))
+    area = np.take(p.area, tri)
     b1 = (sx * dy2 - sy * dx2) / area
     b2 = (sy * dx1 - sx * dy1) / area
-    return np.stack([1.0 - b1 - b2, b1, b2], axis=1)
+    return (1.0 - b1) - b2, b1, b2
+
+
+def barycentrics(setup: Setup, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """Screen-space weights (N, 3) of the triangle's vertices at pixel centres (px + 0.5, py + 0.5)."""
+    return np.stack(_weights(planes(setup), tri, px, py), axis=1)
+
+
+def interpolate_at(p: Planes, tri: np.ndarray, px: np.ndarray,
+                   py: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Depth (N,) float32 and perspective-correct varyings (N, K) float32 for invocations of triangles `tri`.
+
+    The sums run in a fixed order, the one np.einsum / np.sum used when this was written in that form, so
+    that the bytes of every image stayed the same: depth (b0 z0 + b2 z2) + b1 z1 in float64, the
+    perspective weights' denominator (q0 + q1) + q2, varyings (w0 c0 + w1 c1) + w2 c2 in float32.
+    """
+    b0, b1, b2 = _weights(p, tri, px, py)
+    z0, z1, z2 = (np.take(p.z[k], tri) for k in range(3))
+    depth = ((b0 * z0 + b2 * z2) + b1 * z1).astype(np.float32)
+    q0, q1, q2 = (b * np.take(p.inv_w[k], tri) for k, b in enumerate((b0, b1, b2)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        total = (q0 + q1) + q2
+        w = [(q / total).astype(np.float32)[:, None] for q in (q0, q1, q2)]
+    k = p.corners.shape[2]
+    if k == 0:
+        return depth, np.zeros((tri.size, 0), dtype=np.float32)
+    c = np.take(p.corners, tri, axis=0)  # (N, 3, K)
+    values = w[0] * c[:, 0]
+    values += w[1] * c[:, 1]
+    values += w[2] * c[:, 2]
+    return depth, values
 
 
 def interpolate(setup: Setup, tri: np.ndarray, px: np.ndarray, py: np.ndarray,
                 varyings: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Depth (N,) float32 and perspective-correct varyings (N, K) float32 for invocations of triangles `tri`.
 
-    `varyings` is the vertex pool's (P, K) attribute table indexed by `setup.vertices`.
+    `varyings` is the vertex pool's (P, K) attribute table indexed by `setup.vertices`. (A pipeline drawing
+    in chunks sets up `planes` once and calls `interpolate_at`.)
     """
-    b = barycentrics(setup, tri, px, py)
-    depth = np.einsum("nk,nk->n", b, setup.depth[tri].astype(np.float64)).astype(np.float32)
-    q = b * setup.inv_w[tri].astype(np.float64)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        weights = (q / q.sum(axis=1, keepdims=True)).astype(np.float32)
-    if varyings.shape[1] == 0:
-        return depth, np.zeros((tri.size, 0), dtype=np.float32)
-    corners = varyings[setup.vertices[tri]]  # (N, 3, K)
-    values = np.einsum("nk,nkc->nc", weights, corners)
-    return depth, values.astype(np.float32, copy=False)
+    return interpolate_at(planes(setup, varyings), tri, px, py)

@@ -102,9 +102,79 @@ def blend(src: np.ndarray, dst: np.ndarray, state: RenderState) -> np.ndarray:
     return s + d
 
 
+def unit(color: np.ndarray) -> np.ndarray:
+    """clamp(v, 0, 1) with NaN read as 0 (what `np.nan_to_num` then `np.clip` give, in two cheaper passes)."""
+    out = np.clip(color, F32(0), F32(1))
+    np.copyto(out, F32(0), where=np.isnan(out))
+    return out
+
+
 def to_bytes(color: np.ndarray) -> np.ndarray:
     """round(clamp(v, 0, 1) * 255) as uint8."""
-    return np.rint(np.clip(np.nan_to_num(color, nan=0.0), F32(0), F32(1)) * F32(255)).astype(np.uint8)
+    return np.rint(unit(color) * F32(255)).astype(np.uint8)
+
+
+def fragment_order(pixel: np.ndarray, prim: np.ndarray) -> np.ndarray:
+    """The permutation that sorts fragments by (pixel, primitive), keeping submission order within ties
+    (what `np.lexsort((prim, pixel))` gives).
+
+    The pipeline submits fragments in primitive order already; then sorting by (pixel, submission index) is
+    the same order, and packing both into one unique int64 key lets NumPy's fast unstable sort do it (an
+    unstable sort of unique keys is deterministic), several times faster than a stable or lexicographic one.
+    """
+    n = pixel.size
+    bits = max(n - 1, 1).bit_length()
+    in_order = bool(np.all(prim[1:] >= prim[:-1]))
+    if in_order and int(pixel.min()) >= 0 and int(pixel.max()) < (1 << (62 - bits)):
+        key = (pixel.astype(np.int64) << bits) | np.arange(n, dtype=np.int64)
+        key.sort()
+        return key & ((1 << bits) - 1)
+    return np.lexsort((prim, pixel))
+
+
+def _rank_in_pixel(pixel: np.ndarray) -> np.ndarray:
+    """For fragments sorted by pixel: how many earlier fragments hit the same pixel (0, 1, 2, ...)."""
+    index = np.arange(pixel.size)  # fragments sorted by pixel: runs of equal pixels
+    first = np.empty(pixel.size, dtype=bool)
+    first[0] = True
+    np.not_equal(pixel[1:], pixel[:-1], out=first[1:])
+    run_start = np.maximum.accumulate(np.where(first, index, 0))
+    return index - run_start
+
+
+def _rounds(rank: np.ndarray) -> list[np.ndarray | None]:
+    """Positions (into the pixel-sorted fragments) of round 0, 1, ...: the k-th fragment of every pixel.
+    None stands for every fragment (no pixel is hit twice, the common case of a single round)."""
+    top = int(rank.max())
+    if top == 0:
+        return [None]
+    # A stable sort of small integers (radix sort on int16) keeps each round in pixel order.
+    by_round = np.argsort(rank.astype(np.int16 if top < 1 << 15 else np.int64), kind="stable")
+    bounds = np.searchsorted(rank[by_round], np.arange(top + 2))
+    return [by_round[bounds[k]:bounds[k + 1]] for k in range(top + 1)]
+
+
+def _words(rgba8: np.ndarray) -> np.ndarray:
+    """A (M, 4) uint8 array viewed as (M,) uint32, one word per pixel: NumPy gathers and scatters 1-D
+    arrays of words many times faster than rows of 4 bytes (the bytes are only moved, never read as numbers)."""
+    return np.ascontiguousarray(rgba8).view(np.uint32).reshape(-1)
+
+
+def _pick(a: np.ndarray, sel: np.ndarray | None) -> np.ndarray:
+    """Rows `sel` of `a` (all rows for None); np.take is much faster than fancy indexing for 2-D rows."""
+    return a if sel is None else np.take(a, sel, axis=0)
+
+
+def _sorted_rounds(target: Target, pixel: np.ndarray, prim: np.ndarray) -> tuple[np.ndarray | None,
+                                                                                   list[np.ndarray | None]]:
+    """The fragment order (None: keep it) and the rounds within that order (see `_rounds`).
+
+    When no pixel is hit twice, which `np.bincount` tells in one pass, every order gives the same result:
+    one round, and no sorting at all."""
+    if int(pixel.min()) >= 0 and int(np.bincount(pixel, minlength=target.width * target.height).max()) == 1:
+        return None, [None]
+    order = fragment_order(pixel, prim)
+    return order, _rounds(_rank_in_pixel(pixel[order]))
 
 
 def merge(target: Target, pixel: np.ndarray, prim: np.ndarray, depth: np.ndarray, color: np.ndarray,
@@ -112,34 +182,33 @@ def merge(target: Target, pixel: np.ndarray, prim: np.ndarray, depth: np.ndarray
     """Resolve fragments (flat GL pixel index, primitive order key, depth, colour (F, 4)) into `target`."""
     if pixel.size == 0:
         return
-    order = np.lexsort((prim, pixel))
-    pixel, depth, color = pixel[order], depth[order], color[order]
-    first = np.r_[True, pixel[1:] != pixel[:-1]]
-    starts = np.flatnonzero(first)
-    rank = np.arange(pixel.size) - np.repeat(starts, np.diff(np.r_[starts, pixel.size]))
-    by_round = np.argsort(rank, kind="stable")
-    bounds = np.searchsorted(rank[by_round], np.arange(rank.max() + 2))
-    src = np.clip(np.nan_to_num(color, nan=0.0), F32(0), F32(1)).astype(F32)
+    order, rounds = _sorted_rounds(target, pixel, prim)
+    pixel, depth = _pick(pixel, order), _pick(depth, order)
+    src = unit(_pick(color, order).astype(F32, copy=False))
     test = DEPTH_TESTS[state.z_func] if state.z_enable else None
     write_depth = state.z_enable and state.z_write
     mask = np.array([(state.color_write >> c) & 1 for c in range(4)], dtype=bool)
-    for k in range(bounds.size - 1):
-        sel = by_round[bounds[k]:bounds[k + 1]]
-        p = pixel[sel]
+    words = target.color.view(np.uint32).reshape(-1)  # a view: writes land in the target
+    # Without blending a fragment's bytes do not depend on the target: convert them all at once.
+    opaque = None if state.alpha_blend else _words(np.rint(src * F32(255)).astype(np.uint8))
+    for sel in rounds:
+        p, d = _pick(pixel, sel), _pick(depth, sel)
         if test is not None:
-            passed = test(depth[sel], target.depth[p])
-            sel, p = sel[passed], p[passed]
+            passed = test(d, target.depth[p])
+            if not passed.all():
+                keep = np.flatnonzero(passed)
+                sel = keep if sel is None else sel[keep]
+                p, d = p[keep], d[keep]
             if write_depth:
-                target.depth[p] = depth[sel]
-        if not mask.any() or sel.size == 0:
+                target.depth[p] = d
+        if not mask.any() or p.size == 0:
             continue
-        s = src[sel]
-        if state.alpha_blend:
-            dst = target.color[p].astype(F32) / F32(255)
-            out = to_bytes(blend(s, dst, state))
+        if opaque is None:
+            dst = np.take(target.color, p, axis=0).astype(F32) / F32(255)
+            out = _words(to_bytes(blend(_pick(src, sel), dst, state)))
         else:
-            out = to_bytes(s)
-        if mask.all():
-            target.color[p] = out
-        else:
-            target.color[p] = np.where(mask[None, :], out, target.color[p])
+            out = _pick(opaque, sel)
+        if not mask.all():
+            old = np.take(target.color, p, axis=0)
+            out = _words(np.where(mask[None, :], out.view(np.uint8).reshape(-1, 4), old))
+        words[p] = out

@@ -21,9 +21,9 @@ from ..ir import nodes as ir
 from ..ir.module import Pass
 from .clip import Clipped, clip_triangles, to_gl_depth
 from .coverage import Quads, rasterize
-from .interpolate import interpolate, quad_pixels
+from .interpolate import QUAD_DX, QUAD_DY, Planes, interpolate_at, planes, quad_pixels
 from .merge import Target, merge
-from .sampler import make_sample_fn
+from .sampler import bound_sampler, make_sample_fn, sample_fn
 from .setup import Setup, setup_triangles
 
 F32 = np.float32
@@ -97,17 +97,28 @@ class InterpBackend:
             raise UsageError(f"pass '{pass_.name}' has no {missing} program (run ffp.lower_pass first)")
         pos, varyings, layout = self._timed("vertex", _vertex_stage, frame, draw)
         clipped, setup, quads = self._timed("raster", _raster_stage, frame, pass_, pos, varyings)
-        fsamplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=True) for s in pass_.fragment.samplers}
+        samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
+        # Helper invocations (the uncovered pixels of a quad) only feed derivatives, and the only reads of
+        # derivatives are the samplers' levels of detail: without those, shade covered pixels alone.
+        helpers = any(s.needs_derivatives for s in samplers.values())
+        fsamplers = {name: sample_fn(s, quads=helpers) for name, s in samplers.items()}
+        reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
+        tables = self._timed("raster", planes, setup, clipped.varyings)
         fragments = []
         for start in range(0, quads.count, FRAGMENT_CHUNK_QUADS):
             part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))
-            tri, px, py, depth, inputs = self._timed("raster", _fragment_inputs, frame, setup, clipped, layout, part)
+            tri, px, py, depth, inputs, covered = self._timed("raster", _fragment_inputs, frame, tables, layout,
+                                                              part, helpers, reads_vpos)
             fres = self._timed("fragment", evaluate, pass_.fragment, inputs, draw.uniforms, fsamplers, tri.size)
-            live = part.mask.reshape(-1)
+            live = covered
             if fres.killed is not None:
-                live = live & ~fres.killed
+                live = ~fres.killed if live is None else (live & ~fres.killed)
             color = _rgba(fres.outputs.get("COLOR0"), tri.size)
-            fragments.append(((py * frame.width + px)[live], tri[live], depth[live], color[live]))
+            columns = (py * frame.width + px, tri, depth, color)
+            if live is not None and not live.all():
+                keep = np.flatnonzero(live)
+                columns = tuple(np.take(c, keep, axis=0) for c in columns)
+            fragments.append(columns)
         if fragments:
             pixel, prim, depth, color = (np.concatenate(column) for column in zip(*fragments, strict=True))
             self._timed("merge", merge, target, pixel, prim, depth, color, pass_.render)
@@ -139,13 +150,27 @@ def _raster_stage(frame: Frame, pass_: Pass, pos: np.ndarray,
     return clipped, setup, rasterize(setup, frame.width, frame.height)
 
 
-def _fragment_inputs(frame: Frame, setup: Setup, clipped: Clipped, layout: _Layout,
-                     part: Quads) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-    """Per invocation (4 per quad): triangle, pixel, depth and the fragment program's inputs by semantic."""
-    tri = np.repeat(part.tri, 4)
-    px, py = quad_pixels(part)
-    depth, values = interpolate(setup, tri, px, py, clipped.varyings)
+def _invocations(part: Quads, helpers: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """Triangle and GL pixel (x, y) of each invocation: every pixel of every quad in quad order (4 per quad,
+    with coverage (4Q,) as the last result), or with `helpers=False` the covered pixels only (None)."""
+    if helpers:
+        px, py = quad_pixels(part)
+        return np.repeat(part.tri, 4), px, py, part.mask.reshape(-1)
+    inv = np.flatnonzero(part.mask.reshape(-1))
+    quad, corner = inv >> 2, inv & 3
+    return (np.take(part.tri, quad), np.take(part.x, quad) + QUAD_DX[corner],
+            np.take(part.y, quad) + QUAD_DY[corner], None)
+
+
+def _fragment_inputs(frame: Frame, tables: Planes, layout: _Layout, part: Quads, helpers: bool,
+                     reads_vpos: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                                dict[str, np.ndarray], np.ndarray | None]:
+    """Per invocation: triangle, pixel, depth, the fragment program's inputs by semantic and the coverage
+    (None: every invocation is a covered pixel)."""
+    tri, px, py, covered = _invocations(part, helpers)
+    depth, values = interpolate_at(tables, tri, px, py)
     inputs = {sem: values[:, col:col + (int(np.prod(shape)) if shape else 1)].reshape((-1, *shape))
               for sem, col, shape in layout.fields}
-    inputs["VPOS0"] = np.stack([px, frame.height - 1 - py], axis=1).astype(F32)  # D3D pixel (x, y down)
-    return tri, px, py, depth, inputs
+    if reads_vpos:
+        inputs["VPOS0"] = np.stack([px, frame.height - 1 - py], axis=1).astype(F32)  # D3D pixel (x, y down)
+    return tri, px, py, depth, inputs, covered

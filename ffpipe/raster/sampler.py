@@ -9,6 +9,7 @@ in quad order (4 consecutive invocations per quad, layout of interpolate.QUAD_DX
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import cached_property
 
 import numpy as np
 
@@ -74,17 +75,34 @@ def address(i: np.ndarray, n: int, mode: int) -> tuple[np.ndarray, np.ndarray | 
 
 
 def _texel_index(x: np.ndarray) -> np.ndarray:
-    """floor() as int64, with non-finite or huge coordinates pinned to a range integer math survives."""
-    x = np.nan_to_num(x, nan=0.0, posinf=2.0**30, neginf=-(2.0**30))
-    return np.floor(np.clip(x, -(2.0**30), 2.0**30)).astype(np.int64)
+    """floor() as int64, with non-finite or huge coordinates pinned to a range integer math survives
+    (infinities to the bounds, NaN to 0)."""
+    return _floor_index(np.floor(x))
+
+
+def _floor_index(floored: np.ndarray) -> np.ndarray:
+    """`floored` (already integral) clamped to +-2**30 as int64, NaN read as 0. Clamping after the floor
+    equals flooring the clamped value because the bounds are integers."""
+    pinned = np.clip(floored, -(2.0**30), 2.0**30)
+    np.copyto(pinned, 0, where=np.isnan(pinned))
+    return pinned.astype(np.int64)
+
+
+# Byte -> float32 texel value, the same division `byte / 255` in float32, done once per byte value.
+_UNIT_BYTES = np.arange(256, dtype=F32) / F32(255)
 
 
 class _Level:
-    """One mip level as float32 texels (H*W, 4) with its size."""
+    """One mip level as float32 texels (H*W, 4) with its size; converted on first use, so the levels a
+    sampler never reads (every one but the base without mip filtering) cost nothing."""
 
     def __init__(self, texels: np.ndarray):
         self.height, self.width = texels.shape[:2]
-        self.data = texels.reshape(-1, 4).astype(F32) / F32(255)
+        self._texels = texels
+
+    @cached_property
+    def data(self) -> np.ndarray:
+        return np.take(_UNIT_BYTES, self._texels.reshape(-1, 4))
 
 
 class Sampler:
@@ -96,34 +114,56 @@ class Sampler:
         self.levels = [_Level(lv) for lv in image.levels] if image is not None else []
         self.border = np.asarray(state.border_color, dtype=F32)
 
+    @property
+    def needs_derivatives(self) -> bool:
+        """Whether sampling reads the level of detail, which implicit modes take from 2x2 quad derivatives:
+        to pick mip levels, or to choose between different minification and magnification filters."""
+        st = self.state
+        mips = st.mip_filter != TEXF["NONE"] and len(self.levels) > 1
+        return bool(self.levels) and (mips or (st.min_filter != TEXF["POINT"]) != (st.mag_filter != TEXF["POINT"]))
+
     # ------------------------------------------------------------------ one level
 
-    def _fetch(self, level: _Level, iu: np.ndarray, iv: np.ndarray) -> np.ndarray:
-        x, bx = address(iu, level.width, self.state.address_u)
-        y, by = address(iv, level.height, self.state.address_v)
-        texels = level.data[y * level.width + x]
-        border = bx if by is None else (by if bx is None else (bx | by))
-        if border is not None:
-            texels = np.where(border[:, None], self.border[None, :], texels)
+    def _fetch(self, level: _Level, xs: list[np.ndarray], ys: list[np.ndarray]) -> np.ndarray:
+        """Texels (N, taps, 4) at the integer coordinates (xs[k], ys[k]) of each tap k, in one gather."""
+        st = self.state
+        ax = {id(x): address(x, level.width, st.address_u) for x in xs}  # each distinct column once
+        ay = {id(y): address(y, level.height, st.address_v) for y in ys}
+        index = np.stack([ay[id(y)][0] * level.width + ax[id(x)][0] for x, y in zip(xs, ys, strict=True)], axis=1)
+        texels = np.take(level.data, index, axis=0)
+        if st.address_u == TADDRESS["BORDER"] or st.address_v == TADDRESS["BORDER"]:
+            outside = np.zeros(index.shape, dtype=bool)
+            for k, (x, y) in enumerate(zip(xs, ys, strict=True)):
+                for flags in (ax[id(x)][1], ay[id(y)][1]):
+                    if flags is not None:
+                        outside[:, k] |= flags
+            texels = np.where(outside[:, :, None], self.border[None, None, :], texels)
         return texels
 
     def _filter(self, level: _Level, uv: np.ndarray, linear: bool) -> np.ndarray:
         u = uv[:, 0] * F32(level.width)
         v = uv[:, 1] * F32(level.height)
         if not linear:
-            return self._fetch(level, _texel_index(u), _texel_index(v))
+            return self._fetch(level, [_texel_index(u)], [_texel_index(v)])[:, 0]
         su, sv = u - F32(0.5), v - F32(0.5)
-        x0, y0 = _texel_index(su), _texel_index(sv)
-        fu = (su - np.floor(su)).astype(F32)[:, None]
-        fv = (sv - np.floor(sv)).astype(F32)[:, None]
-        t00 = self._fetch(level, x0, y0)
-        t10 = self._fetch(level, x0 + 1, y0)
-        t01 = self._fetch(level, x0, y0 + 1)
-        t11 = self._fetch(level, x0 + 1, y0 + 1)
+        fl_u, fl_v = np.floor(su), np.floor(sv)
+        x0, y0 = _floor_index(fl_u), _floor_index(fl_v)
+        x1, y1 = x0 + 1, y0 + 1
+        fu = (su - fl_u)[:, None]
+        fv = (sv - fl_v)[:, None]
+        t = self._fetch(level, [x0, x1, x0, x1], [y0, y0, y1, y1])
         one = F32(1.0)
-        top = t00 * (one - fu) + t10 * fu
-        bottom = t01 * (one - fu) + t11 * fu
-        return top * (one - fv) + bottom * fv
+        gu, gv = one - fu, one - fv
+        # top = t00 (1 - fu) + t10 fu, bottom likewise, then blended by fv: the same float32 operations in
+        # the same order as a GPU's bilinear filter, written with out= to spare temporaries.
+        top = np.multiply(t[:, 0], gu)
+        top += t[:, 1] * fu
+        bottom = np.multiply(t[:, 2], gu)
+        bottom += t[:, 3] * fu
+        top *= gv
+        bottom *= fv
+        top += bottom
+        return top
 
     # ------------------------------------------------------------------ level of detail
 
@@ -155,6 +195,9 @@ class Sampler:
             uv = coord[:, :2] / coord[:, 3:4] if mode == "proj" else coord[:, :2]
         uv = uv.astype(F32)
         st = self.state
+        if not self.needs_derivatives:  # one filter on one level whatever lambda is
+            linear = st.min_filter != TEXF["POINT"]
+            return self._filter(self.levels[min(st.max_mip_level, len(self.levels) - 1)], uv, linear)
         if mode == "lod":
             lam = coord[:, 3].astype(F32) + F32(st.mip_lod_bias)
         else:
@@ -170,7 +213,6 @@ class Sampler:
         minify = lam > 0
         min_linear = st.min_filter != TEXF["POINT"]
         mag_linear = st.mag_filter != TEXF["POINT"]
-        out = np.empty((uv.shape[0], 4), dtype=F32)
         if st.mip_filter == TEXF["NONE"] or top == 0:
             levels = np.full(uv.shape[0], base, dtype=np.int64)
             frac = None
@@ -183,32 +225,46 @@ class Sampler:
             else:
                 levels = np.floor(clamped).astype(np.int64)
                 frac = (clamped - levels).astype(F32)
-        for linear in (False, True):
-            which = np.where(minify, min_linear, mag_linear) == linear
-            if not which.any():
-                continue
-            idx = np.flatnonzero(which)
-            out[idx] = self._sample_levels(uv[idx], levels[idx], None if frac is None else frac[idx], linear)
+        linear = np.where(minify, min_linear, mag_linear)
+        if linear.all() or not linear.any():  # one filter for everybody: no regrouping
+            return self._sample_levels(uv, levels, frac, bool(linear.all()))
+        out = np.empty((uv.shape[0], 4), dtype=F32)
+        for kind in (False, True):
+            idx = np.flatnonzero(linear == kind)
+            out[idx] = self._sample_levels(np.take(uv, idx, axis=0), levels[idx], None if frac is None else frac[idx],
+                                            kind)
         return out
 
     def _sample_levels(self, uv: np.ndarray, levels: np.ndarray, frac: np.ndarray | None,
                        linear: bool) -> np.ndarray:
-        out = np.empty((uv.shape[0], 4), dtype=F32)
         top = len(self.levels) - 1
-        for lv in np.unique(levels):
+        present = np.flatnonzero(np.bincount(levels, minlength=top + 1))  # levels are in [0, top]
+        if present.size == 1 and frac is None:
+            return self._filter(self.levels[present[0]], uv, linear)
+        out = np.empty((uv.shape[0], 4), dtype=F32)
+        for lv in present:
             idx = np.flatnonzero(levels == lv)
-            value = self._filter(self.levels[lv], uv[idx], linear)
+            value = self._filter(self.levels[lv], np.take(uv, idx, axis=0), linear)
             if frac is not None and lv < top:
                 f = frac[idx][:, None]
                 upper = np.flatnonzero(f[:, 0] > 0)
                 if upper.size:
-                    nxt = self._filter(self.levels[lv + 1], uv[idx[upper]], linear)
+                    nxt = self._filter(self.levels[lv + 1], np.take(uv, idx[upper], axis=0), linear)
                     value[upper] = value[upper] * (F32(1) - f[upper]) + nxt * f[upper]
             out[idx] = value
         return out
 
 
+def bound_sampler(bound: BoundSampler | None) -> Sampler:
+    """The Sampler of a binding (an unbound one reads (0, 0, 0, 1))."""
+    return Sampler(bound.image if bound else None, bound.state if bound else SamplerState())
+
+
+def sample_fn(sampler: Sampler, quads: bool) -> SampleFn:
+    """`sampler` as the evaluator's SampleFn; `quads=True` when invocations come in 2x2 quad order."""
+    return lambda coord, mode: sampler.sample(coord, mode, quads)
+
+
 def make_sample_fn(bound: BoundSampler | None, quads: bool) -> SampleFn:
     """A SampleFn for the evaluator; `quads=True` when invocations come in 2x2 quad order (fragment stage)."""
-    sampler = Sampler(bound.image if bound else None, bound.state if bound else SamplerState())
-    return lambda coord, mode: sampler.sample(coord, mode, quads)
+    return sample_fn(bound_sampler(bound), quads)

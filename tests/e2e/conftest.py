@@ -12,14 +12,14 @@ from ffpipe.resources import effects_dir
 
 @functools.cache
 def gl_unavailable_reason() -> str | None:
-    """None when a headless EGL context can be made, else why not."""
-    try:
-        import moderngl
+    """None when the GPU back end has its headless EGL context, else why not (its own context: no second one)."""
+    from ffpipe import api
+    from ffpipe.diagnostics import EnvironmentUnavailable
 
-        ctx = moderngl.create_context(standalone=True, backend="egl")
-        ctx.release()
-    except Exception as err:  # any failure to get a context means no GPU back end here
-        return f"no EGL/GL context: {err}"
+    try:
+        api.backend("gpu").renderer  # noqa: B018 - asking for the renderer creates the context
+    except EnvironmentUnavailable as err:
+        return err.message
     return None
 
 

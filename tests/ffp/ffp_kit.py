@@ -17,6 +17,7 @@ from ffpipe.ffp.states import ENUMS, lookup_state
 from ffpipe.ir.module import Effect, ParamRef, Pass, StateValue, TextureDecl
 from ffpipe.ir.nodes import OUTPUT, VERTEX, Program, Var
 from ffpipe.ir.types import FLOAT, FLOAT2, FLOAT4, Type
+from ffpipe.ir.validate import validate_pass
 
 SOURCE = Source("test.fx", "technique t { pass p { } }\n")
 
@@ -33,8 +34,8 @@ def resolve(name: str, value: object) -> object:
     d = lookup_state(name)
     assert d is not None and d.enum is not None, name
     total = 0
-    for word in value.split("|"):
-        total |= ENUMS[d.enum][word.strip().upper()]
+    for word in (w.strip() for w in value.split("|")):
+        total |= int(word) if word.isdigit() else ENUMS[d.enum][word.upper()]
     return total
 
 
@@ -75,6 +76,7 @@ def lower(states: dict[str, object], **kw) -> tuple[Effect, Pass, Diagnostics]:
     effect, p = make_pass(states, **kw)
     diags = Diagnostics(strict=strict)
     lower_pass(effect, p, diags)
+    validate_pass(p)  # every lowered pass is valid IR, whatever its states
     return effect, p, diags
 
 

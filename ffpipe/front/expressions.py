@@ -1,0 +1,201 @@
+"""HLSL expressions -> IR expressions: literals, names, members and swizzles, indexing, constructors, casts,
+operators and `?:`, type-checked with HLSL's conversions; also constant evaluation for initializers."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+from ..diagnostics import EffectError, Span, suggest
+from ..ir import nodes as ir
+from ..ir.nodes import Const, Expr, Ref, Select, Var
+from ..ir.types import BOOL, FLOAT, INT, Type, vec
+from . import ast
+from .context import InlineFrame, LowererBase, Scope
+from .conversions import arithmetic_base, binary, cast, check_numeric, coerce, convert, match_shapes, unary, with_base
+from .structs import StructType, StructVal, StructVar, Value, stored_value, struct_field, zero_value
+from .swizzles import matrix_elements, swizzle, swizzle_components
+
+
+class ExpressionLowerer(LowererBase, ABC):
+    """The expression layer of the lowerer; calls are left to `CallLowerer`, which may inline a whole body."""
+
+    @abstractmethod
+    def _call(self, node: ast.CallExpr, scope: Scope, ctx: InlineFrame | None) -> Value | None: ...
+
+    def constant(self, node: ast.Expr, t: Type | None, what: str) -> Const:
+        """Evaluate an initializer: numbers, `{...}` lists, constructors, simple arithmetic."""
+        if isinstance(node, ast.InitList):
+            items = [self.constant(i, None, what) for i in node.items]
+            values = tuple(v for c in items for v in c.value)
+            base = t.base if t is not None else "float"
+            const = Const(Type(base, (len(values),)) if len(values) > 1 else Type(base), values)
+            if t is not None and const.type.size != t.size and len(values) != 1:
+                raise EffectError(f"{what} has {len(values)} values; {t} needs {t.size}", node.span)
+            if t is not None:
+                const = Const(t, tuple(float(v) for v in (values * t.size if len(values) == 1 else values)))
+            return const
+        value = self.value(node, Scope(), None)
+        if not isinstance(value, Const):
+            raise EffectError(f"{what} is not a constant", node.span)
+        if t is None:
+            return value
+        if value.type.size == t.size and value.type.shape != t.shape and value.type.shape != ():
+            return Const(t, tuple(float(v) for v in value.value))  # float4x4 M = float4x4(...) flattened
+        result = coerce(value, t, node.span, self.diagnostics, what)
+        assert isinstance(result, Const)
+        return result
+
+    def _need(self, value: Value | None, span: Span) -> Value:
+        if value is None:
+            raise EffectError("a void function has no value", span)
+        return value
+
+    def value(self, node: ast.Expr, scope: Scope, ctx: InlineFrame | None) -> Expr:
+        """A non-struct value."""
+        v = self._need(self.expr(node, scope, ctx), node.span)
+        if isinstance(v, StructVal):
+            raise EffectError(f"a {v.stype.name} struct cannot be used here", node.span)
+        return v
+
+    def expr(self, node: ast.Expr, scope: Scope, ctx: InlineFrame | None) -> Value | None:
+        if isinstance(node, ast.Number):
+            return Const(INT if node.is_int else FLOAT, (node.value,))
+        if isinstance(node, ast.BoolLit):
+            return Const(BOOL, (1.0 if node.value else 0.0,))
+        if isinstance(node, ast.StringLit):
+            raise EffectError("a string is not a value here", node.span)
+        if isinstance(node, ast.Name):
+            return self._name(node, scope)
+        if isinstance(node, ast.Member):
+            return self._member(node, scope, ctx)
+        if isinstance(node, ast.IndexExpr):
+            base = self.value(node.base, scope, ctx)
+            t = base.type
+            if t.is_matrix:
+                i = self._const_index(node.index, t.rows, str(t))
+                row = vec(t.cols, t.base)
+                if isinstance(base, Const):
+                    return Const(row, base.value[i * t.cols : (i + 1) * t.cols])
+                return ir.Index(base, i, row)
+            if t.is_vector:
+                i = self._const_index(node.index, t.size, str(t))
+                return swizzle(base, (i,))
+            raise EffectError(f"{t} cannot be indexed", node.span)
+        if isinstance(node, ast.CallExpr):
+            return self._call(node, scope, ctx)
+        if isinstance(node, ast.ConstructExpr):
+            t = self._value_type(node.type_name, node.span)
+            args = [self.value(a, scope, ctx) for a in node.args]
+            return self._construct(t, args, node.span, f"{t} constructor")
+        if isinstance(node, ast.CastExpr):
+            t = self.env.resolve_type(node.type_name, node.span)
+            if isinstance(t, StructType):
+                return zero_value(t)
+            assert t is not None
+            return cast(self.value(node.operand, scope, ctx), t, node.span)
+        if isinstance(node, ast.UnaryExpr):
+            return unary(node.op, self.value(node.operand, scope, ctx), node.span)
+        if isinstance(node, ast.BinaryExpr):
+            left = self.value(node.left, scope, ctx)
+            right = self.value(node.right, scope, ctx)
+            return binary(node.op, left, right, node.span, self.diagnostics)
+        if isinstance(node, ast.TernaryExpr):
+            return self._ternary(node, scope, ctx)
+        if isinstance(node, ast.InitList):
+            raise EffectError("an initializer list '{...}' is only allowed in a declaration", node.span)
+        raise EffectError(f"unsupported expression {type(node).__name__}", node.span)  # pragma: no cover
+
+    def _value_type(self, name: str, span: Span) -> Type:
+        t = self.env.resolve_type(name, span)
+        if not isinstance(t, Type) or t.is_sampler:
+            raise EffectError(f"'{name}' cannot be constructed", span)
+        return t
+
+    def _name(self, node: ast.Name, scope: Scope) -> Value:
+        bound = scope.lookup(node.name)
+        if isinstance(bound, (Var, StructVar)):
+            return stored_value(bound)
+        if bound is not None:
+            return bound
+        env = self.env
+        if node.name in env.statics:
+            return env.statics[node.name]
+        if node.name in env.parameters:
+            if self.b is None:
+                raise EffectError(f"'{node.name}' is a parameter, not a constant", node.span)
+            return Ref(self.b.uniform(env.parameters[node.name]))
+        if node.name in env.samplers:
+            if self.b is None:
+                raise EffectError(f"'{node.name}' is a sampler, not a constant", node.span)
+            return Ref(self.b.sampler(node.name, node.span))
+        if node.name in env.textures:
+            raise EffectError(f"'{node.name}' is a texture; read it through a sampler with tex2D", node.span)
+        if node.name in env.functions:
+            raise EffectError(f"'{node.name}' is a function; call it with ()", node.span)
+        choices = [*scope.visible(), *env.statics, *env.parameters, *env.samplers]
+        raise EffectError(f"undefined identifier '{node.name}'" + suggest(node.name, choices), node.span)
+
+    def _member(self, node: ast.Member, scope: Scope, ctx: InlineFrame | None) -> Value:
+        base = self._need(self.expr(node.base, scope, ctx), node.base.span)
+        if isinstance(base, StructVal):
+            return struct_field(base.stype, base.fields, node.name, node.name_span)
+        t = base.type
+        check_numeric(base, node.span, "a swizzle")
+        if t.is_matrix:
+            elems = matrix_elements(node.name, t, node.name_span)
+            parts: list[Expr] = [swizzle(ir.Index(base, r, vec(t.cols, t.base)), (c,)) for r, c in elems]
+            return (
+                parts[0]
+                if len(parts) == 1
+                else self._construct(vec(len(parts), t.base), parts, node.span, "matrix swizzle")
+            )
+        comps = swizzle_components(node.name, t.size, t, node.name_span)
+        return swizzle(base, comps)
+
+    def _const_index(self, node: ast.Expr, size: int, what: str) -> int:
+        value = self.value(node, Scope(), None)
+        if (
+            not isinstance(value, Const)
+            or value.type.shape != ()
+            or value.type.base == "float"
+            and value.value[0] != int(value.value[0])
+        ):
+            raise EffectError("an index must be a constant whole number", node.span)
+        i = int(value.value[0])
+        if not 0 <= i < size:
+            raise EffectError(f"index {i} is out of range for {what} (0..{size - 1})", node.span)
+        return i
+
+    def _construct(self, t: Type, args: list[Expr], span: Span, what: str) -> Expr:
+        for i, a in enumerate(args):
+            check_numeric(a, span, f"argument {i + 1} of the {what}")
+        if len(args) == 1 and args[0].type.shape == ():
+            return convert(args[0], t)
+        count = sum(a.type.size for a in args)
+        if count != t.size:
+            raise EffectError(f"{what} needs {t.size} components, got {count}", span)
+        if len(args) == 1 and args[0].type.shape == t.shape:
+            return with_base(args[0], t.base)
+        args = [with_base(a, t.base) for a in args]
+        if all(isinstance(a, Const) for a in args):
+            return Const(t, tuple(v for a in args for v in a.value))  # type: ignore[union-attr]
+        return ir.Construct(t, tuple(args))
+
+    def _ternary(self, node: ast.TernaryExpr, scope: Scope, ctx: InlineFrame | None) -> Expr:
+        cond = with_base(self.value(node.cond, scope, ctx), "bool")
+        a = self.value(node.if_true, scope, ctx)
+        b = self.value(node.if_false, scope, ctx)
+        base = "bool" if a.type.base == b.type.base == "bool" else arithmetic_base(a.type, b.type)
+        a, b = match_shapes(
+            [with_base(a, base), with_base(b, base)], node.span, self.diagnostics, "'?:'", broadcast=True
+        )
+        if cond.type.shape != ():
+            if a.type.shape == ():
+                a, b = convert(a, Type(base, cond.type.shape)), convert(b, Type(base, cond.type.shape))
+            elif a.type.shape != cond.type.shape:
+                raise EffectError(
+                    f"the condition of '?:' is {cond.type} but its values are {a.type}", node.cond.span
+                )
+        if isinstance(cond, Const) and cond.type.shape == ():
+            return a if cond.value[0] else b
+        return Select(cond, a, b)

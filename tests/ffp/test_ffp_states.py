@@ -1,0 +1,110 @@
+"""Typed render state and sampler bindings from pass states (spec.md sections 2 and 4)."""
+
+from __future__ import annotations
+
+import pytest
+from ffp_kit import SOURCE, lower, make_pass
+
+from ffpipe.diagnostics import Diagnostics, EffectError, Span
+from ffpipe.ffp import lower_pass
+from ffpipe.ir.module import Effect, Parameter, ParamRef, RenderState, SamplerDecl, SamplerState, StateValue
+from ffpipe.ir.nodes import FRAGMENT, SAMPLER, Program, Var
+from ffpipe.ir.types import FLOAT, SAMPLER2D
+
+
+def test_render_state_defaults() -> None:
+    _, p, _ = lower({})
+    assert p.render == RenderState()
+
+
+def test_render_states_convert_to_typed_fields() -> None:
+    _, p, _ = lower({"CullMode": "NONE", "ZEnable": "FALSE", "ZWriteEnable": False, "ZFunc": "LESS",
+                     "AlphaBlendEnable": True, "SrcBlend": "SRCALPHA", "DestBlend": "INVSRCALPHA",
+                     "BlendOp": "REVSUBTRACT", "BlendFactor": (0.5, 0.25, 1.0, 0.0),
+                     "ColorWriteEnable": "RED | ALPHA"})
+    assert p.render == RenderState(cull_mode=1, z_enable=False, z_write=False, z_func=2, alpha_blend=True,
+                                   src_blend=5, dest_blend=6, blend_op=3, blend_factor=(0.5, 0.25, 1.0, 0.0),
+                                   color_write=9)
+
+
+def test_render_state_naming_a_parameter_reads_its_initializer() -> None:
+    effect = Effect(SOURCE)
+    effect.parameters["Cull"] = Parameter("Cull", FLOAT, value=(2.0,))
+    effect, p = make_pass({"CullMode": ParamRef("Cull")}, effect=effect)
+    lower_pass(effect, p, Diagnostics())
+    assert p.render.cull_mode == 2
+
+
+def test_render_state_naming_an_unknown_parameter_is_an_error() -> None:
+    with pytest.raises(EffectError, match="not a parameter"):
+        lower({"CullMode": ParamRef("Nope", Span(SOURCE, 1, 1))})
+
+
+def test_texture_and_pass_level_sampler_states_bind_a_stage() -> None:
+    _, p, _ = lower({"Texture[0]": ParamRef("T2"), "MinFilter[0]": "LINEAR", "MagFilter[0]": "LINEAR",
+                     "MipFilter[0]": "NONE", "AddressU[0]": "CLAMP", "AddressV[0]": "MIRROR",
+                     "BorderColor[0]": (0.0, 0.5, 1.0, 1.0), "ColorOp[0]": "SELECTARG1"})
+    b = p.samplers["ffp_stage0"]
+    assert b.texture == "T2"
+    assert b.state == SamplerState(min_filter=2, mag_filter=2, mip_filter=0, address_u=3, address_v=2,
+                                   border_color=(0.0, 0.5, 1.0, 1.0))
+
+
+def effect_with_sampler() -> Effect:
+    effect = Effect(SOURCE)
+    effect.samplers["S"] = SamplerDecl("S", texture="T3", states={
+        "MinFilter": StateValue(2), "AddressU": StateValue(2), "MaxAnisotropy": StateValue(4)})
+    return effect
+
+
+def test_sampler_object_binds_a_stage_and_pass_states_override_it() -> None:
+    effect, p = make_pass({"Sampler[0]": ParamRef("S"), "AddressU[0]": "CLAMP", "ColorOp[0]": "SELECTARG1"},
+                          effect=effect_with_sampler())
+    lower_pass(effect, p, Diagnostics())
+    b = p.samplers["ffp_stage0"]
+    assert b.texture == "T3"
+    assert (b.state.min_filter, b.state.address_u, b.state.max_anisotropy) == (2, 3, 4)
+
+
+def test_texture_state_overrides_the_sampler_objects_texture() -> None:
+    effect, p = make_pass({"Sampler[0]": ParamRef("S"), "Texture[0]": ParamRef("T1"),
+                           "ColorOp[0]": "SELECTARG1"}, effect=effect_with_sampler())
+    lower_pass(effect, p, Diagnostics())
+    assert p.samplers["ffp_stage0"].texture == "T1"
+
+
+def test_unknown_texture_is_an_error_with_a_suggestion() -> None:
+    with pytest.raises(EffectError, match="did you mean 'T1'"):
+        lower({"Texture[0]": ParamRef("T11", Span(SOURCE, 1, 1))}, textures=2)
+
+
+def test_only_stages_that_sample_get_a_binding() -> None:
+    # Stage 0 selects DIFFUSE in colour and alpha: its texture is never read.
+    _, p, _ = lower({"Texture[0]": ParamRef("T0"), "ColorOp[0]": "SELECTARG1", "ColorArg1[0]": "DIFFUSE",
+                     "AlphaOp[0]": "SELECTARG1", "AlphaArg1[0]": "DIFFUSE"})
+    assert p.samplers == {} and p.fragment.samplers == []
+
+
+def test_compiled_pixel_shader_samplers_bind_by_name() -> None:
+    effect = effect_with_sampler()
+    effect.samplers["Other"] = SamplerDecl("Other", texture="T0")
+    ps = Program(FRAGMENT, "ps", samplers=[Var("S", SAMPLER2D, SAMPLER), Var("Other", SAMPLER2D, SAMPLER)])
+    effect, p = make_pass({"PixelShader": ps, "Sampler[1]": ParamRef("S"), "MinFilter[1]": "POINT"},
+                          effect=effect)
+    lower_pass(effect, p, Diagnostics())
+    assert p.fragment is ps
+    assert p.samplers["S"].texture == "T3"
+    assert p.samplers["S"].state.min_filter == 1       # MinFilter[1] overrides S's LINEAR
+    assert p.samplers["S"].state.address_u == 2
+    assert p.samplers["Other"].texture == "T0"
+    assert p.samplers["Other"].state == SamplerState()
+
+
+def test_lowering_twice_gives_the_same_pass() -> None:
+    effect, p = make_pass({"Texture[0]": ParamRef("T0"), "ColorOp[0]": "MODULATE4X",
+                           "ColorArg2[0]": "TEXTURE | ALPHAREPLICATE", "TextureFactor": (1.0, 0.0, 0.0, 1.0)})
+    lower_pass(effect, p, Diagnostics())
+    first = (len(p.fragment.body), len(p.vertex.body), dict(p.constants), dict(p.samplers))
+    lower_pass(effect, p, Diagnostics())
+    assert (len(p.fragment.body), len(p.vertex.body), dict(p.constants), dict(p.samplers)) == first
+    assert p.fragment.name == "ffp_fragment"
