@@ -16,6 +16,9 @@ import numpy as np
 
 from .setup import SUBPIXEL, Setup
 
+QUAD_DX = (0, 1, 0, 1)  # quad corner c is pixel (x + QUAD_DX[c], y + QUAD_DY[c])
+QUAD_DY = (0, 0, 1, 1)
+
 CHUNK_PIXELS = 1 << 20  # edge-function samples evaluated per NumPy call (bounds temporary memory)
 _CLASSES = np.array([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024,
                      1536, 2048, 3072, 4096, 6144, 8192])
@@ -91,27 +94,69 @@ def rasterize(setup: Setup, width: int, height: int) -> Quads:
                                           width, height))
     tri = np.concatenate([p[0] for p in parts])
     srt = np.argsort(tri, kind="stable")
+    masks = np.concatenate([p[3] for p in parts])
     return Quads(live[tri[srt]], np.concatenate([p[1] for p in parts])[srt],
-                 np.concatenate([p[2] for p in parts])[srt], np.concatenate([p[3] for p in parts])[srt])
+                 np.concatenate([p[2] for p in parts])[srt], np.take(masks, srt, axis=0))
 
 
 def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step_x: np.ndarray,
                      step_y: np.ndarray, qx0: np.ndarray, qy0: np.ndarray, width: int,
                      height: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The touched quads of triangles `members`, whose grids are gy x gx quads: (tri, x, y, mask), in
+    (triangle, row, column) order within a triangle (the caller sorts by triangle, stably).
+
+    The edge value at sample (i, j) of the grid is `e0 + step_y * j + step_x * i`, so `e >= 0` is the
+    comparison of a per-row term with a per-column term: `e0 + step_y * j >= -(step_x * i)`. Comparing the two
+    broadcast terms builds no integer grid at all, only the boolean result.
+    """
+    m = members.size
     di = np.arange(2 * gx, dtype=np.int64)
     dj = np.arange(2 * gy, dtype=np.int64)
-    inside = None
-    for k in range(3):
-        ev = (e0[members, k][:, None, None] + step_y[members, k][:, None, None] * dj[None, :, None]
-              + step_x[members, k][:, None, None] * di[None, None, :])
-        inside = ev >= 0 if inside is None else (inside & (ev >= 0))
-    assert inside is not None
-    on_screen = ((qx0[members][:, None, None] + di[None, None, :]) < width) & \
-                ((qy0[members][:, None, None] + dj[None, :, None]) < height)
-    inside &= on_screen
-    quad = inside.reshape(members.size, gy, 2, gx, 2).transpose(0, 1, 3, 2, 4).reshape(members.size, gy, gx, 4)
-    t, qy, qx = np.nonzero(quad.any(axis=3))
-    return members[t], qx0[members[t]] + 2 * qx, qy0[members[t]] + 2 * qy, quad[t, qy, qx]
+    ox, oy = qx0[members], qy0[members]
+    rows = [e0[members, k][:, None] + step_y[members, k][:, None] * dj[None, :] for k in range(3)]  # (m, 2gy)
+    cols = [-(step_x[members, k][:, None] * di[None, :]) for k in range(3)]  # (m, 2gx)
+    on_screen: tuple[np.ndarray, np.ndarray] | None = ((oy[:, None] + dj) < height, (ox[:, None] + di) < width)
+    if on_screen[0].all() and on_screen[1].all():
+        on_screen = None
+    # Many small triangles: put the triangle axis innermost, so every NumPy loop runs along it (a grid
+    # axis of 2 or 4 samples would make the inner loops tiny); few large ones: keep the grid innermost.
+    minor = m >= 2 * gx
+    if minor:
+        rows, cols = [r.T.copy() for r in rows], [c.T.copy() for c in cols]
+        if on_screen is not None:
+            on_screen = (on_screen[0].T.copy(), on_screen[1].T.copy())
+    shape = (gy, gx, m) if minor else (m, gy, gx)
+    corners = np.empty((4, *shape), dtype=bool)
+    scratch = np.empty(shape, dtype=bool)
+    for c, (dx, dy) in enumerate(zip(QUAD_DX, QUAD_DY, strict=True)):
+        out = corners[c]
+        for k in range(3):
+            np.greater_equal(_rows(rows[k], dy, minor), _cols(cols[k], dx, minor), out=out if k == 0 else scratch)
+            if k:
+                out &= scratch
+        if on_screen is not None:
+            out &= _rows(on_screen[0], dy, minor)
+            out &= _cols(on_screen[1], dx, minor)
+    touched = corners[0] | corners[1] | corners[2] | corners[3]
+    flat = np.flatnonzero(touched)
+    mask = np.take(corners.reshape(4, -1), flat, axis=1).T
+    if minor:
+        qy, rest = np.divmod(flat, gx * m)
+        qx, t = np.divmod(rest, m)
+    else:
+        t, rest = np.divmod(flat, gy * gx)
+        qy, qx = np.divmod(rest, gx)
+    return members[t], ox[t] + 2 * qx, oy[t] + 2 * qy, mask
+
+
+def _rows(a: np.ndarray, dy: int, minor: bool) -> np.ndarray:
+    """Per-row values (m, 2gy) (transposed when `minor`) at quad rows of parity dy, broadcast over columns."""
+    return a[dy::2, None, :] if minor else a[:, dy::2, None]
+
+
+def _cols(a: np.ndarray, dx: int, minor: bool) -> np.ndarray:
+    """Per-column values (m, 2gx) (transposed when `minor`) at quad columns of parity dx, broadcast over rows."""
+    return a[None, dx::2, :] if minor else a[:, None, dx::2]
 
 
 def _empty() -> Quads:

@@ -31,7 +31,8 @@ def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
 class Planes:
     """Per triangle of a Setup (T,): vertex 0's window position `x0`, `y0`, the edge vectors to vertices 1
     and 2, the doubled area (never 0), all float64; window depth `z` and `inv_w` (3, T) float64; the corner
-    varyings `corners` (T, 3, K) float32."""
+    varyings `corners` (3, K, T) float32, so that each channel interpolates as a 1-D array (long NumPy loops;
+    rows of K = 2 or 4 values would make every loop tiny)."""
 
     x0: np.ndarray
     y0: np.ndarray
@@ -55,9 +56,9 @@ def planes(setup: Setup, varyings: np.ndarray | None = None) -> Planes:
     area = dx1 * dy2 - dx2 * dy1
     area = np.where(area == 0.0, 1e-30, area)  # float area can vanish where the snapped one did not
     if varyings is None:
-        corners = np.zeros((*setup.vertices.shape, 0), dtype=np.float32)
-    else:
-        corners = np.take(varyings, setup.vertices, axis=0).astype(np.float32, copy=False)
+        varyings = np.zeros((0, 0), dtype=np.float32)
+    table = np.ascontiguousarray(varyings.T, dtype=np.float32)  # (K, P)
+    corners = np.stack([np.take(table, setup.vertices[:, k], axis=1) for k in range(3)])
     return Planes(x0, y0, dx1, dy1, dx2, dy2, area, np.ascontiguousarray(setup.depth.T, dtype=F64),
                   np.ascontiguousarray(setup.inv_w.T, dtype=F64), corners)
 
@@ -93,14 +94,14 @@ def interpolate_at(p: Planes, tri: np.ndarray, px: np.ndarray,
     q0, q1, q2 = (b * np.take(p.inv_w[k], tri) for k, b in enumerate((b0, b1, b2)))
     with np.errstate(divide="ignore", invalid="ignore"):
         total = (q0 + q1) + q2
-        w = [(q / total).astype(np.float32)[:, None] for q in (q0, q1, q2)]
-    k = p.corners.shape[2]
-    if k == 0:
-        return depth, np.zeros((tri.size, 0), dtype=np.float32)
-    c = np.take(p.corners, tri, axis=0)  # (N, 3, K)
-    values = w[0] * c[:, 0]
-    values += w[1] * c[:, 1]
-    values += w[2] * c[:, 2]
+        w = [(q / total).astype(np.float32) for q in (q0, q1, q2)]
+    values = np.empty((tri.size, p.corners.shape[1]), dtype=np.float32)
+    for k in range(p.corners.shape[1]):
+        c0, c1, c2 = (np.take(p.corners[v, k], tri) for v in range(3))
+        channel = w[0] * c0
+        channel += w[1] * c1
+        channel += w[2] * c2
+        values[:, k] = channel
     return depth, values
 
 

@@ -28,7 +28,7 @@ from .setup import Setup, setup_triangles
 
 F32 = np.float32
 T = TypeVar("T")
-FRAGMENT_CHUNK_QUADS = 1 << 16  # quads shaded per evaluator call (bounds memory on large frames)
+FRAGMENT_CHUNK_QUADS = 4096  # quads shaded per evaluator call (bounds memory on large frames)
 
 
 @dataclass
