@@ -36,4 +36,4 @@ def velvet_path():
     return effects_dir() / "velvet.fx"
 
 
-EFFECT_FILES = sorted(p.name for p in effects_dir().glob("*.fx"))
+EFFECT_FILES = sorted(p.name for p in effects_dir().iterdir() if p.suffix in (".fx", ".yaml"))
