@@ -13,6 +13,7 @@ from . import ops
 from .read import PassStates
 from .samplers import StageTexture
 from .states import ENUMS, MAX_STAGES, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
+from .texcoord import CoordSet
 
 TA = ENUMS["TA"]
 SOURCES = {TA[n] for n in ("DIFFUSE", "CURRENT", "TEXTURE", "TFACTOR", "SPECULAR", "TEMP", "CONSTANT")}
@@ -81,12 +82,23 @@ class Stage:
                     or self.color.op == ops.DOTPRODUCT3 or self.is_bump)
 
     @property
+    def coords(self) -> CoordSet:
+        return CoordSet(self.index, self.tci, self.ttff)
+
+    @property
     def coord_index(self) -> int:
-        return self.tci & 0xFFFF
+        return self.coords.coord_index
 
     @property
     def texgen(self) -> int:
-        return self.tci & ~0xFFFF
+        return self.coords.texgen
+
+    def reads(self, source: int) -> bool:
+        """Whether the groups the lowering evaluates read `source` (a fallback group reads only CURRENT)."""
+        if self.is_bump:
+            return False
+        groups = [self.color] + ([self.alpha] if self.alpha_active else [])
+        return any(not g.fallback and g.reads(source) for g in groups)
 
     def describe(self, group: str) -> str:
         g = self.color if group == "color" else self.alpha
@@ -171,3 +183,8 @@ def _resolve_textures(states: PassStates, stages: list[Stage]) -> None:
             or (not st.color.fallback and st.color.reads_texture())
             or (st.alpha_active and not st.alpha.fallback and st.alpha.reads_texture())
             or premodulated)
+
+
+def reads_specular(states: PassStates, stages: list[Stage]) -> bool:
+    """Whether the lowered chain reads SPECULAR (an argument, or the SpecularEnable add)."""
+    return states.boolean("SpecularEnable") or any(st.reads(TA["SPECULAR"]) for st in stages)

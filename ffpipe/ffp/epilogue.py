@@ -11,9 +11,9 @@ from dataclasses import replace
 
 from ..ir.nodes import OUTPUT, Assign, Comment, Const, Program, Var
 from . import build as b
+from .states import MISSING_VERTEX_COLORS as MISSING
 
 MARKER = "ffp vertex epilogue"
-MISSING = {"COLOR0": (1.0, 1.0, 1.0, 1.0), "COLOR1": (0.0, 0.0, 0.0, 1.0)}
 
 
 def vertex_epilogue(vertex: Program, fragment: Program | None) -> Program:

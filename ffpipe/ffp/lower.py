@@ -3,18 +3,19 @@ internal constants, fixed-function programs, vertex epilogue)."""
 
 from __future__ import annotations
 
-from collections.abc import Collection
-
 from ..diagnostics import Diagnostics
-from ..ir.module import Effect, Pass
+from ..ir.module import Effect, Pass, StateValue
 from ..ir.nodes import Program
-from .chain import Stage, read_chain
+from .after_pixel import extend_pixel_shader
+from .chain import Stage, read_chain, reads_specular
 from .epilogue import vertex_epilogue
+from .ignored import warn_ignored_states
 from .read import PassStates
 from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
 from .stages import lower_fragment
 from .states import MAX_STAGES
+from .texcoord import CoordSet, coord_set, matrix_is_identity, transform_count, ttff_span
 from .vertex import build_fixed_vertex
 
 FFP_FRAGMENT = "ffp_fragment"
@@ -27,17 +28,45 @@ def _shader(states: PassStates, name: str, current: Program | None, ffp_name: st
     if sv is not None:
         return sv.value if isinstance(sv.value, Program) else None
     if current is not None and current.name != ffp_name:
+        # A pass built without the state: record it, so lowering again starts from this program and not
+        # from the copy this lowering makes of it.
+        states.pass_.states[(name, None)] = StateValue(current, current.span)
         return current
     return None
 
 
-def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, *,
-               vertex_attributes: Collection[str] | None = None) -> None:
-    """Fill pass_.render, .samplers, .constants, .fragment (PixelShader NULL/absent), .vertex (VertexShader
-    NULL/absent) and apply the vertex epilogue. Running it again on the same pass gives the same result.
+def _shader_coord_sets(states: PassStates, fragment: Program) -> list[CoordSet]:
+    """The coordinate sets a compiled pixel shader reads from the fixed-function vertex stage."""
+    indices = sorted({int(v.semantic[len("TEXCOORD"):]) for v in fragment.inputs
+                      if v.semantic and v.semantic.startswith("TEXCOORD")})
+    return [coord_set(states, n) for n in indices if n < MAX_STAGES]
 
-    `vertex_attributes`: the mesh semantics, when known; the fixed-function vertex program passes COLOR0 /
-    COLOR1 through only when they are present (otherwise the epilogue's constants apply).
+
+def _warn_vertex_shader_states(states: PassStates, stages: list[Stage]) -> None:
+    """Fixed-function vertex states a vertex shader makes D3D9 ignore (coordinate generation,
+    TextureTransform), and table fog, which D3D9 still computes per pixel but ffpipe does not."""
+    if states.boolean("FogEnable") and states.integer("FogTableMode"):
+        states.diagnostics.warn("FogTableMode (pixel fog) with a vertex shader is not emulated by ffpipe; the "
+                                "fog factor is the vertex program's FOG output", states.span("FogTableMode"))
+    for st in stages:
+        if not st.samples:
+            continue
+        if st.texgen:
+            states.diagnostics.warn(f"TexCoordIndex[{st.index}] generates coordinates, which only the "
+                                    "fixed-function vertex stage does; with a vertex shader ffpipe reads "
+                                    f"TEXCOORD{st.coord_index}", states.span("TexCoordIndex", st.index))
+        count = transform_count(states, st.coords)
+        if 2 <= count <= 4 and not matrix_is_identity(states, st.index):
+            states.diagnostics.warn(
+                f"TextureTransform[{st.index}] is ignored under a vertex shader (as in D3D9, only the "
+                "fixed-function vertex stage applies it); TextureTransformFlags COUNT"
+                f"{count} only picks the component PROJECTED divides by", ttff_span(states, st.index))
+
+
+def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics) -> None:
+    """Fill pass_.render, .samplers, .constants, .fragment (PixelShader NULL/absent, or a compiled one with
+    fog / alpha test appended), .vertex (VertexShader NULL/absent) and apply the vertex epilogue. Running it
+    again on the same pass gives the same result.
     """
     states = PassStates(effect, pass_, diagnostics)
     pass_.render = lower_render_state(states)
@@ -45,35 +74,40 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, *,
     constants = {k: v for k, v in pass_.constants.items() if not k.startswith("ffp_")}
 
     vertex = _shader(states, "VertexShader", pass_.vertex, FFP_VERTEX)
-    fragment = _shader(states, "PixelShader", pass_.fragment, FFP_FRAGMENT)
+    shader = _shader(states, "PixelShader", pass_.fragment, FFP_FRAGMENT)
 
-    textures = [resolver.stage(n) for n in range(MAX_STAGES)] if fragment is None else []
-    stages: list[Stage] = read_chain(states, textures) if fragment is None else []
+    textures = [resolver.stage(n) for n in range(MAX_STAGES)] if shader is None else []
+    stages: list[Stage] = read_chain(states, textures) if shader is None else []
 
+    fixed_vertex = vertex is None
     if vertex is None:
-        vertex, coord_semantic = build_fixed_vertex(states, stages, constants, vertex_attributes)
+        if shader is None:
+            coords = [st.coords for st in stages if st.samples]
+            specular = reads_specular(states, stages)
+        else:
+            coords = _shader_coord_sets(states, shader)
+            specular = shader.input("COLOR1") is not None
+        vertex, coord_semantic = build_fixed_vertex(states, coords, specular, constants)
     else:
-        for st in stages:
-            if st.texgen and st.samples:
-                diagnostics.warn(f"TexCoordIndex[{st.index}] generates coordinates, which only the "
-                                 "fixed-function vertex stage does; with a vertex shader ffpipe reads "
-                                 f"TEXCOORD{st.coord_index}", states.span("TexCoordIndex", st.index))
+        _warn_vertex_shader_states(states, stages)
 
         def coord_semantic(st: Stage) -> str:
             return f"TEXCOORD{st.coord_index}"
 
+    outputs = {v.semantic: v.type for v in vertex.outputs if v.semantic}
     samplers = {}
-    if fragment is None:
-        outputs = {v.semantic: v.type for v in vertex.outputs if v.semantic}
+    if shader is None:
         fragment = lower_fragment(states, stages, constants, coord_semantic, outputs, FFP_FRAGMENT)
         for var in fragment.samplers:
             n = int(var.name[len(STAGE_SAMPLER.format("")):])
             st = textures[n]
             samplers[var.name] = resolver.stage_binding(n)[0] if st.texture else None
     else:
+        fragment = extend_pixel_shader(states, shader, constants, outputs)
         samplers.update(resolver.program_bindings(fragment))
     if vertex.samplers:
         samplers.update(resolver.program_bindings(vertex))
+    warn_ignored_states(states, resolver.used, fixed_vertex)
 
     pass_.samplers = {k: v for k, v in samplers.items() if v is not None}
     pass_.constants = constants

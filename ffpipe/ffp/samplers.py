@@ -13,7 +13,7 @@ from ..diagnostics import EffectError, Span, suggest
 from ..ir.module import ParamRef, SamplerBinding, SamplerDecl, SamplerState, StateValue, TextureDecl
 from ..ir.nodes import Program
 from .read import PassStates, d3dcolor_to_rgba
-from .states import MAX_SAMPLERS, SAMPLER_STATE, STATES, lookup_state
+from .states import FILTER_FALLBACK, MAX_SAMPLERS, SAMPLER_STATE, STATES, enum_name, lookup_state
 
 # Sampler state name -> SamplerState field.
 SAMPLER_FIELDS = {
@@ -51,6 +51,8 @@ class SamplerResolver:
     def __init__(self, states: PassStates):
         self.states = states
         self.effect = states.effect
+        # The sampler_state objects the pass binds, for the ignored-state warnings.
+        self.used: list[SamplerDecl] = []
 
     def texture_name(self, value: object, span: Span | None, what: str) -> str | None:
         if value is None:
@@ -85,6 +87,7 @@ class SamplerResolver:
         if sampler_sv is not None:
             decl = self.sampler_decl(sampler_sv.value, sampler_sv.span, f"Sampler[{n}]")
             if decl is not None:
+                self.used.append(decl)
                 result.sampler = decl.name
                 result.texture = self.texture_name(decl.texture, decl.span, f"sampler '{decl.name}'") \
                     if decl.texture is not None else None
@@ -98,10 +101,6 @@ class SamplerResolver:
             sv = self.states.get(state_name, n)
             if sv is not None:
                 result.states[state_name] = sv
-        srgb = self.states.get("SRGBTexture", n)
-        if srgb is not None and srgb.value:
-            self.states.diagnostics.warn("SRGBTexture is not emulated; the texture is read as linear",
-                                         srgb.span)
         return result
 
     def sampler_state(self, values: dict[str, StateValue]) -> SamplerState:
@@ -121,10 +120,22 @@ class SamplerResolver:
                 value = tuple(float(v) for v in (tuple(value) + (0.0, 0.0, 0.0, 1.0))[:4])
             elif name == "MipMapLodBias":
                 value = float(value)
+            elif name in ("MinFilter", "MagFilter"):
+                value = self._filter(name, int(value), sv)
             else:
                 value = int(value)
             setattr(state, attr, value)
         return state
+
+    def _filter(self, name: str, value: int, sv: StateValue) -> int:
+        """The min/mag filter ffpipe samples with (FILTER_FALLBACK), warning where it differs."""
+        if value not in FILTER_FALLBACK:
+            return value
+        used, note = FILTER_FALLBACK[value]
+        if note:
+            self.states.diagnostics.warn(f"{name} = {enum_name('TEXF', value)} is not emulated; {note}",
+                                         sv.span)
+        return used
 
     def stage_binding(self, n: int) -> tuple[SamplerBinding, StageTexture]:
         st = self.stage(n)
@@ -151,6 +162,7 @@ class SamplerResolver:
                     "it reads no texture", var.span)
                 out[var.name] = SamplerBinding(None, SamplerState(), var.span)
                 continue
+            self.used.append(decl)
             texture = self.texture_name(decl.texture, decl.span, f"sampler '{decl.name}'") \
                 if decl.texture is not None else None
             out[var.name] = SamplerBinding(texture, self.sampler_state(_canonical_sampler_states(decl)),

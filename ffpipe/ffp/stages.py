@@ -11,42 +11,18 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..diagnostics import EffectError
 from ..ir.module import ParamRef
-from ..ir.nodes import (
-    FRAGMENT,
-    INPUT,
-    LOCAL,
-    OUTPUT,
-    SAMPLER,
-    TRUE,
-    UNIFORM,
-    Assign,
-    Comment,
-    Discard,
-    Expr,
-    Program,
-    Sample,
-    Stmt,
-    Swizzle,
-    Var,
-)
-from ..ir.types import FLOAT, FLOAT4, FLOAT4X4, SAMPLER2D, Type, mat, vec
+from ..ir.nodes import Assign, Comment, Expr, Program, Sample, Swizzle, Var
+from ..ir.types import FLOAT, FLOAT4, Type, mat, vec
 from . import build as b
 from . import ops
+from .after_pixel import emit_alpha_test, emit_fog
 from .chain import TA, Stage
+from .fragment_builder import FragmentBuilder, UniformValue
 from .read import PassStates
 from .samplers import STAGE_SAMPLER
-from .states import ENUMS, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, TTFF_PROJECTED, enum_name
-
-CMP = ENUMS["CMP"]
-# Discard when the alpha test fails: the comparison that is true exactly when `a FUNC ref` is false.
-_FAIL = {CMP["LESS"]: ">=", CMP["EQUAL"]: "!=", CMP["LESSEQUAL"]: ">", CMP["GREATER"]: "<=",
-         CMP["NOTEQUAL"]: "==", CMP["GREATEREQUAL"]: "<"}
-
-IDENTITY4 = tuple(float(i == j) for i in range(4) for j in range(4))
-
-UniformValue = tuple[float, ...] | ParamRef
+from .states import TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
+from .texcoord import divisor_component, transform_count, ttff_span
 
 
 @dataclass
@@ -59,53 +35,6 @@ class Bump:
     luminance: tuple[Expr, Expr] | None  # (BumpEnvLScale, BumpEnvLOffset)
 
 
-class FragmentBuilder:
-    """A fragment program under construction: declares each input/uniform/local once, on first use."""
-
-    def __init__(self, name: str, constants: dict[str, UniformValue]):
-        self.program = Program(FRAGMENT, name)
-        self.constants = constants
-        self.prologue: list[Stmt] = []
-        self.body: list[Stmt] = []
-        self._vars: dict[tuple[str, str], Var] = {}
-
-    def _declare(self, kind: str, name: str, type_: Type, semantic: str | None, bucket: list[Var]) -> Var:
-        key = (kind, semantic or name)
-        var = self._vars.get(key)
-        if var is None:
-            var = Var(name, type_, kind, semantic)
-            self._vars[key] = var
-            bucket.append(var)
-        return var
-
-    def input(self, semantic: str, type_: Type) -> Var:
-        return self._declare(INPUT, semantic.lower(), type_, semantic, self.program.inputs)
-
-    def output(self, semantic: str, type_: Type) -> Var:
-        return self._declare(OUTPUT, f"out_{semantic.lower()}", type_, semantic, self.program.outputs)
-
-    def uniform(self, name: str, type_: Type, value: UniformValue) -> Var:
-        self.constants[name] = value
-        return self._declare(UNIFORM, name, type_, None, self.program.uniforms)
-
-    def sampler(self, name: str) -> Var:
-        return self._declare(SAMPLER, name, SAMPLER2D, None, self.program.samplers)
-
-    def local(self, name: str, type_: Type, init: Expr | None = None) -> Var:
-        fresh = ("local", name) not in self._vars
-        var = self._declare(LOCAL, name, type_, None, self.program.locals)
-        if fresh and init is not None:
-            self.prologue.append(Assign(var, init))
-        return var
-
-    def emit(self, stmt: Stmt) -> None:
-        self.body.append(stmt)
-
-    def finish(self) -> Program:
-        self.program.body = self.prologue + self.body
-        return self.program
-
-
 def as_color4(x: Expr) -> Expr:
     """A COLOR input of any width as float4 (missing components from (0, 0, 0, 1))."""
     n = x.type.size
@@ -114,12 +43,6 @@ def as_color4(x: Expr) -> Expr:
     if n == 1:
         return b.float4(x, x, x, 1.0)
     return b.float4(x, *([0.0] * (3 - n)), 1.0) if n < 4 else b.swz(x, "xyzw")
-
-
-def pad_coord(x: Expr, width: int) -> Expr:
-    """A texture coordinate as float4 for a TextureTransform: the first missing component is 1, the rest 0."""
-    fill = {1: (1.0, 0.0, 0.0), 2: (1.0, 0.0), 3: (1.0,), 4: ()}[width]
-    return b.float4(x, *fill) if fill else x
 
 
 class StageLowering:
@@ -183,6 +106,10 @@ class StageLowering:
             self.f.emit(Assign(self.cur, self.diffuse))
             self._cur_written = True
         return b.ref(self.cur)
+
+    def _cur_register(self) -> Var:
+        self.cur_for_update()
+        return self.cur
 
     def source(self, src: int, st: Stage, tex: Var | None) -> Expr:
         if src == TA["DIFFUSE"]:
@@ -251,25 +178,22 @@ class StageLowering:
         else:
             coord = b.ref(self.f.input(semantic, out_type))
             width = out_type.size
-        count = st.ttff & 0xFF
-        projected = bool(st.ttff & TTFF_PROJECTED)
-        if count > 4:
-            self.warn(f"TextureTransformFlags[{st.index}] has a count of {count}; ffpipe applies no "
-                      "transform", span)
-            count = 0
-        if 2 <= count <= 4:
-            matrix = self.states.matrix_or_ref("TextureTransform", st.index)
-            value = IDENTITY4 if matrix is None else matrix
-            m = self.f.uniform(f"ffp_textransform{st.index}", FLOAT4X4, value)
-            coord = b.matmul(pad_coord(coord, width), b.ref(m))
-            width = count
+        # The fixed-function vertex stage has applied TextureTransform already; under a vertex shader
+        # D3D9 ignores the matrix. Only the PROJECTED divide happens here (texcoord.py).
+        cs = st.coords
+        count = transform_count(self.states, cs)
         divisor: Expr | None = None
-        if projected:
+        if cs.projected:
+            k = divisor_component(count, width)
             if count == 1:
                 self.warn(f"TextureTransformFlags[{st.index}] = COUNT1 | PROJECTED divides by the only "
                           "component; ffpipe does not project", span)
-            elif width >= 2:
-                divisor = b.comp(coord, width - 1)
+            elif k >= width:
+                self.warn(f"TextureTransformFlags[{st.index}] = COUNT{count} | PROJECTED divides by "
+                          f".{'xyzw'[k]}, which {semantic} ({width} components) lacks; ffpipe does not "
+                          "project", ttff_span(self.states, st.index))
+            elif k >= 1:
+                divisor = b.comp(coord, k)
         uv = b.swz(coord, "xy") if width >= 2 else b.float2(coord, 0.0)
         if divisor is not None and bump is None:
             return b.float4(uv, 0.0, divisor), "proj"
@@ -393,50 +317,13 @@ class StageLowering:
             rgb = b.sat(b.add(b.swz(self.cur_for_update(), "xyz"), b.swz(self.specular(), "xyz")))
             self.f.emit(Assign(self.cur, rgb, (0, 1, 2), span=st.span("SpecularEnable")))
         if st.boolean("FogEnable"):
-            self.fog()
+            emit_fog(st, self.f, self.vertex_outputs, self._cur_register)
         if st.boolean("AlphaTestEnable"):
-            self.alpha_test()
+            emit_alpha_test(st, self.f, lambda: b.swz(self.current(), "w"))
         out = self.f.output("COLOR0", FLOAT4)
         self.f.emit(Assign(out, self.current()))
         if not self._cur_written:
             self.f.program.locals.remove(self.cur)
-
-    def fog(self) -> None:
-        st = self.states
-        span = st.span("FogEnable")
-        fog_type = self.vertex_outputs.get("FOG0")
-        if fog_type is None:
-            self.warn("FogEnable is TRUE but the vertex program writes no FOG0; ffpipe uses the fog factor 1 "
-                      "(no fog)", span)
-            return
-        factor = b.sat(b.comp(b.ref(self.f.input("FOG0", fog_type)), 0))
-        color = b.swz(b.ref(self.f.uniform("ffp_fogcolor", FLOAT4, st.color_or_ref("FogColor"))), "xyz")
-        self.f.emit(Comment("FogEnable: rgb = lerp(FogColor, rgb, fog factor)", span))
-        f = self.f.local("fog", FLOAT)
-        self.f.emit(Assign(f, factor, span=span))
-        rgb = b.add(b.mul(b.swz(self.cur_for_update(), "xyz"), b.ref(f)), b.mul(color, b.sub(1.0, b.ref(f))))
-        self.f.emit(Assign(self.cur, rgb, (0, 1, 2), span=span))
-
-    def alpha_test(self) -> None:
-        st = self.states
-        func = st.integer("AlphaFunc")
-        span = st.first_span([("AlphaFunc", None), ("AlphaRef", None), ("AlphaTestEnable", None)])
-        name = next((k for k, v in CMP.items() if v == func), str(func))
-        self.f.emit(Comment(f"AlphaTestEnable: keep the pixel where round(alpha * 255) {name} AlphaRef",
-                            span))
-        if func == CMP["ALWAYS"]:
-            return
-        if func == CMP["NEVER"]:
-            self.f.emit(Discard(TRUE, span=span))
-            return
-        if func not in _FAIL:
-            raise EffectError(f"AlphaFunc = {func} is not a comparison", st.span("AlphaFunc"))
-        ref_value = st.raw("AlphaRef")
-        value: UniformValue = ref_value if isinstance(ref_value, ParamRef) \
-            else (float(st.integer("AlphaRef") & 0xFF),)
-        ref = b.ref(self.f.uniform("ffp_alpharef", FLOAT, value))
-        a8 = b.call("floor", b.add(b.mul(b.sat(b.swz(self.current(), "w")), 255.0), 0.5))
-        self.f.emit(Discard(b.binary(_FAIL[func], a8, ref), span=span))
 
 
 def lower_fragment(states: PassStates, stages: list[Stage], constants: dict[str, UniformValue],

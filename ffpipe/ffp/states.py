@@ -176,6 +176,60 @@ _DEFS = [
 ]
 
 STATES: dict[str, StateDef] = {d.name.lower(): d for d in _DEFS}
+
+# Colours a vertex stage hands on when nothing supplies them (a mesh without the attribute, a vertex program
+# that does not write the output): white diffuse, and specular (0, 0, 0, 1) (spec.md section 1, DXVK's
+# choice; the documentation's white would saturate every pixel when SpecularEnable is on).
+MISSING_VERTEX_COLORS: dict[str, tuple[float, float, float, float]] = {
+    "COLOR0": (1.0, 1.0, 1.0, 1.0),
+    "COLOR1": (0.0, 0.0, 0.0, 1.0),
+}
+
+# MinFilter / MagFilter values ffpipe does not filter with, and the filter it uses instead, with a note for
+# the warning (None: silent). NONE is not a valid min/mag filter in D3D9; GPUs filter it nearest.
+TEXF = ENUMS["TEXF"]
+FILTER_FALLBACK: dict[int, tuple[int, str | None]] = {
+    TEXF["NONE"]: (TEXF["POINT"], None),
+    TEXF["ANISOTROPIC"]: (TEXF["LINEAR"], "ffpipe falls back to bilinear (LINEAR)"),
+    TEXF["PYRAMIDALQUAD"]: (TEXF["LINEAR"], "ffpipe falls back to bilinear (LINEAR)"),
+    TEXF["GAUSSIANQUAD"]: (TEXF["LINEAR"], "ffpipe falls back to bilinear (LINEAR)"),
+}
+
+
+@dataclass(frozen=True)
+class IgnoredState:
+    """A state ffpipe accepts but does not emulate. Setting it to a value outside `harmless` (values with
+    which ignoring it renders what D3D9 renders) warns; `fixed_vertex_only`: D3D9 itself reads it only in
+    the fixed-function vertex stage, so under a vertex shader it is ignored there too. `note` ends the
+    warning."""
+
+    name: str
+    harmless: tuple[int, ...] = ()
+    fixed_vertex_only: bool = False
+    note: str = ""
+
+
+_IGNORED = [
+    IgnoredState("SeparateAlphaBlendEnable", (0,), note="alpha blends with SrcBlend, DestBlend and BlendOp"),
+    IgnoredState("SrcBlendAlpha"),
+    IgnoredState("DestBlendAlpha"),
+    IgnoredState("BlendOpAlpha"),
+    IgnoredState("StencilEnable", (0,), note="there is no stencil buffer"),
+    IgnoredState("FillMode", (ENUMS["FILL"]["SOLID"],), note="triangles are filled"),
+    # D3D9 drivers shade PHONG as GOURAUD.
+    IgnoredState("ShadeMode", (ENUMS["SHADE"]["GOURAUD"], ENUMS["SHADE"]["PHONG"]),
+                 note="colours are interpolated (Gouraud)"),
+    IgnoredState("DitherEnable", (0,)),
+    IgnoredState("ColorVertex", (1,), fixed_vertex_only=True, note="the vertex colours are used"),
+    IgnoredState("MultiSampleAntialias", (0,), note="ffpipe renders one sample per pixel"),
+    IgnoredState("SRGBTexture", (0,), note="the texture is read as linear"),
+    IgnoredState("MaxAnisotropy", (1,)),
+    # Lighting = TRUE is the D3D9 default; only an effect that asks for it explicitly is told.
+    IgnoredState("Lighting", (0,), fixed_vertex_only=True,
+                 note="the vertex colours are used (COLOR0 diffuse, COLOR1 specular)"),
+]
+IGNORED_STATES: dict[str, IgnoredState] = {d.name.lower(): d for d in _IGNORED}
+assert all(name in STATES for name in IGNORED_STATES)
 ALIASES = {"zwriteenable": "ZWriteEnable", "alphablendenable": "AlphaBlendEnable",
            "texcoordindex": "TexCoordIndex", "colorwriteenable0": "ColorWriteEnable",
            "texturetransformflag": "TextureTransformFlags", "minfilter": "MinFilter",

@@ -1,22 +1,26 @@
 """The fixed-function vertex program (VertexShader = NULL) as IR: transform, colours, texcoords, fog.
 
-Lighting is out of scope. Matrices are uniforms that the binder fills by semantic (WORLDVIEWPROJECTION, ...).
-Each sampling stage n gets its own output TEXCOORDn: the mesh coordinate TexCoordIndex names, or the
-camera-space coordinate its high bits generate (spec.md 3.4), so the fragment lowering reads TEXCOORDn.
+Lighting is not emulated: the mesh's vertex colours pass through (COLOR0 always, COLOR1 when the pixel
+stage reads specular; the frame builder supplies D3D9's defaults for a mesh without them). Matrices are
+uniforms that the binder fills by semantic (WORLDVIEWPROJECTION, ...). Each coordinate set n (a sampling
+stage, or a TEXCOORDn a pixel shader reads) gets its own output TEXCOORDn: the mesh coordinate
+TexCoordIndex names, or the camera-space coordinate its high bits generate, times TextureTransform[n] when
+TextureTransformFlags has a count (spec.md 3.4), so the pixel stage reads TEXCOORDn.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Collection
+from collections.abc import Callable
 
 from ..diagnostics import EffectError
 from ..ir.module import ParamRef
 from ..ir.nodes import INPUT, OUTPUT, UNIFORM, VERTEX, Assign, Comment, Expr, Program, Var
-from ..ir.types import FLOAT, FLOAT2, FLOAT3, FLOAT4, FLOAT4X4, Type, mat
+from ..ir.types import FLOAT, FLOAT2, FLOAT3, FLOAT4, FLOAT4X4, Type, mat, vec
 from . import build as b
 from .chain import Stage
 from .read import PassStates
 from .states import ENUMS
+from .texcoord import CoordSet, has_matrix, pad_coord, texture_matrix, transform_count, ttff_span
 
 TCI = ENUMS["TSS_TCI"]
 FOG = ENUMS["FOG"]
@@ -89,7 +93,7 @@ class FixedVertex:
             self._eye_normal = b.ref(var)
         return self._eye_normal
 
-    def texgen(self, st: Stage) -> Expr:
+    def texgen(self, st: CoordSet) -> Expr:
         gen = st.texgen
         if gen == TCI["CAMERASPACENORMAL"]:
             return b.float4(self.eye_normal(), 1.0)
@@ -98,16 +102,24 @@ class FixedVertex:
         r = b.call("reflect", b.call("normalize", self.eye_position()), self.eye_normal())
         if gen == TCI["CAMERASPACEREFLECTIONVECTOR"]:
             return b.float4(r, 1.0)
+        # SPHEREMAP: the references give no formula for D3D9's conventions, so this is ffpipe's choice (the
+        # one effects/chrome.fx computes in HLSL). D3D eye space has y up and looks down +z, so the sphere
+        # faces the eye along -z: m = 2 |r - (0, 0, 1)| = 2 sqrt(rx^2 + ry^2 + (rz - 1)^2). Texture v grows
+        # downward, so a reflection pointing up samples the top of the image: v = 0.5 - ry / m.
+        span = self.states.span("TexCoordIndex", st.index)
         self.states.diagnostics.warn(
             f"TexCoordIndex[{st.index}] = SPHEREMAP: D3D9 documents no formula; ffpipe uses "
-            "u, v = r.xy / (2 |r - (0, 0, 1)|) + 0.5 with r the eye-space reflection (the eye looks down +z)",
-            self.states.span("TexCoordIndex", st.index))
+            "u = r.x / m + 0.5, v = 0.5 - r.y / m, m = 2 |r - (0, 0, 1)| with r the eye-space reflection "
+            "(the eye looks down +z, y up; texture v grows downward)", span)
+        self.v.emit(Comment("SPHEREMAP: m = 2 |r - (0, 0, 1)|, u = r.x / m + 0.5, v = 0.5 - r.y / m "
+                            "(eye space y up, texture v down)", span))
         rv = Var(f"sphere_r{st.index}", FLOAT3, "local")
         self.v.program.locals.append(rv)
         self.v.emit(Assign(rv, r))
         m = b.mul(2.0, b.call("length", b.sub(b.ref(rv), b.const(0.0, 0.0, 1.0)), type_=FLOAT))
-        uv = b.add(b.div(b.swz(b.ref(rv), "xy"), m), 0.5)
-        return b.float4(uv, 0.0, 1.0)
+        u = b.add(b.div(b.swz(b.ref(rv), "x"), m), 0.5)
+        v = b.sub(0.5, b.div(b.swz(b.ref(rv), "y"), m))
+        return b.float4(u, v, 0.0, 1.0)
 
     def fog(self) -> None:
         st = self.states
@@ -138,42 +150,48 @@ class FixedVertex:
                             f"{next(k for k, v in FOG.items() if v == mode)})", span))
         self.v.emit(Assign(self.v.output("FOG0", FLOAT), factor, span=span))
 
-    def build(self, stages: list[Stage], attributes: Collection[str] | None) -> Program:
+    def build(self, coords: list[CoordSet], specular: bool) -> Program:
         st = self.states
         self.v.emit(Comment("fixed-function vertex stage: POSITION0 * World * View * Projection"))
         self.v.emit(Assign(self.v.output("POSITION0", FLOAT4),
                            b.matmul(self.pos, b.ref(self.v.matrix("ffp_worldviewproj")))))
-        have = {s.upper() for s in attributes} if attributes is not None else set()
-        for semantic in ("COLOR0", "COLOR1"):
-            if semantic in have:
-                self.v.emit(Assign(self.v.output(semantic, FLOAT4), b.ref(self.v.input(semantic, FLOAT4))))
-        if st.boolean("Lighting") and "COLOR0" not in have:
-            st.diagnostics.warn("Lighting is TRUE (the D3D9 default) but ffpipe does not light; it is "
-                                "treated as FALSE and the diffuse colour is white", st.span("Lighting"))
-        for stage in stages:
-            if not stage.samples:
-                continue
-            out_sem = f"TEXCOORD{stage.index}"
-            span = st.span("TexCoordIndex", stage.index)
-            if stage.texgen:
-                name = next((k for k, v in TCI.items() if v == stage.texgen), None)
-                if name is None:
-                    raise EffectError(f"TexCoordIndex[{stage.index}] has unknown generation flags "
-                                      f"{stage.texgen:#x}", span)
-                self.v.emit(Comment(f"stage {stage.index}: TexCoordIndex = {name}", span))
-                self.v.emit(Assign(self.v.output(out_sem, FLOAT4), self.texgen(stage), span=span))
-            else:
-                source = b.ref(self.v.input(f"TEXCOORD{stage.coord_index}", FLOAT2))
-                self.v.emit(Assign(self.v.output(out_sem, FLOAT2), source, span=span))
+        colours = ("COLOR0", "COLOR1") if specular else ("COLOR0",)
+        self.v.emit(Comment(f"no lighting: the vertex colours pass through ({', '.join(colours)})"))
+        for semantic in colours:
+            self.v.emit(Assign(self.v.output(semantic, FLOAT4), b.ref(self.v.input(semantic, FLOAT4))))
+        for cs in coords:
+            self.texcoord(cs)
         if st.boolean("FogEnable"):
             self.fog()
         return self.v.program
 
+    def texcoord(self, cs: CoordSet) -> None:
+        """TEXCOORDn for coordinate set n: passed through or generated, then times TextureTransform[n]."""
+        st = self.states
+        n = cs.index
+        span = st.span("TexCoordIndex", n)
+        if cs.texgen:
+            name = next((k for k, v in TCI.items() if v == cs.texgen), None)
+            if name is None:
+                raise EffectError(f"TexCoordIndex[{n}] has unknown generation flags {cs.texgen:#x}", span)
+            self.v.emit(Comment(f"stage {n}: TexCoordIndex = {name}", span))
+            coord, width = self.texgen(cs), 4
+        else:
+            coord, width = b.ref(self.v.input(f"TEXCOORD{cs.coord_index}", FLOAT2)), 2
+        if has_matrix(st, cs):
+            count = transform_count(st, cs)
+            tspan = ttff_span(st, n)
+            m = self.v.uniform(f"ffp_textransform{n}", FLOAT4X4, texture_matrix(st, n))
+            self.v.emit(Comment(f"stage {n}: TextureTransformFlags COUNT{count}: coordinate (padded with 1) "
+                                f"* TextureTransform[{n}]", tspan))
+            coord, width = b.swz(b.matmul(pad_coord(coord, width), b.ref(m)), "xyzw"[:count]), count
+            span = tspan
+        self.v.emit(Assign(self.v.output(f"TEXCOORD{n}", vec(width)), coord, span=span))
 
-def build_fixed_vertex(states: PassStates, stages: list[Stage], constants: dict[str, UniformValue],
-                       attributes: Collection[str] | None) -> tuple[Program, Callable[[Stage], str]]:
+
+def build_fixed_vertex(states: PassStates, coords: list[CoordSet], specular: bool,
+                       constants: dict[str, UniformValue]) -> tuple[Program, Callable[[Stage], str]]:
     """The program and the TEXCOORD semantic each stage reads from it."""
-    program = FixedVertex(states, constants).build(stages, attributes)
+    program = FixedVertex(states, constants).build(coords, specular)
     program.span = states.pass_.span
     return program, lambda stage: f"TEXCOORD{stage.index}"
-

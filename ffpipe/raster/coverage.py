@@ -16,8 +16,8 @@ import numpy as np
 
 from .setup import SUBPIXEL, Setup
 
-QUAD_DX = (0, 1, 0, 1)  # quad corner c is pixel (x + QUAD_DX[c], y + QUAD_DY[c])
-QUAD_DY = (0, 0, 1, 1)
+QUAD_DX = np.array([0, 1, 0, 1])  # quad corner c is pixel (x + QUAD_DX[c], y + QUAD_DY[c])
+QUAD_DY = np.array([0, 0, 1, 1])
 
 CHUNK_PIXELS = 1 << 20  # edge-function samples evaluated per NumPy call (bounds temporary memory)
 _CLASSES = np.array([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256, 384, 512, 768, 1024,
@@ -128,7 +128,7 @@ def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step
     shape = (gy, gx, m) if minor else (m, gy, gx)
     corners = np.empty((4, *shape), dtype=bool)
     scratch = np.empty(shape, dtype=bool)
-    for c, (dx, dy) in enumerate(zip(QUAD_DX, QUAD_DY, strict=True)):
+    for c, (dx, dy) in enumerate(zip(QUAD_DX.tolist(), QUAD_DY.tolist(), strict=True)):
         out = corners[c]
         for k in range(3):
             np.greater_equal(_rows(rows[k], dy, minor), _cols(cols[k], dx, minor), out=out if k == 0 else scratch)

@@ -14,12 +14,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .coverage import Quads
+from .coverage import QUAD_DX, QUAD_DY, Quads
 from .setup import Setup
 
 F64 = np.float64
-QUAD_DX = np.array([0, 1, 0, 1])
-QUAD_DY = np.array([0, 0, 1, 1])
+__all__ = ["QUAD_DX", "QUAD_DY", "Planes", "barycentrics", "interpolate", "interpolate_at", "planes", "quad_pixels"]
 
 
 def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
@@ -56,9 +55,10 @@ def planes(setup: Setup, varyings: np.ndarray | None = None) -> Planes:
     area = dx1 * dy2 - dx2 * dy1
     area = np.where(area == 0.0, 1e-30, area)  # float area can vanish where the snapped one did not
     if varyings is None:
-        varyings = np.zeros((0, 0), dtype=np.float32)
-    table = np.ascontiguousarray(varyings.T, dtype=np.float32)  # (K, P)
-    corners = np.stack([np.take(table, setup.vertices[:, k], axis=1) for k in range(3)])
+        corners = np.zeros((3, 0, setup.vertices.shape[0]), dtype=np.float32)
+    else:
+        table = np.ascontiguousarray(varyings.T, dtype=np.float32)  # (K, P)
+        corners = np.stack([np.take(table, setup.vertices[:, k], axis=1) for k in range(3)])
     return Planes(x0, y0, dx1, dy1, dx2, dy2, area, np.ascontiguousarray(setup.depth.T, dtype=F64),
                   np.ascontiguousarray(setup.inv_w.T, dtype=F64), corners)
 

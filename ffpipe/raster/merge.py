@@ -110,8 +110,16 @@ def unit(color: np.ndarray) -> np.ndarray:
 
 
 def to_bytes(color: np.ndarray) -> np.ndarray:
-    """round(clamp(v, 0, 1) * 255) as uint8."""
-    return np.rint(unit(color) * F32(255)).astype(np.uint8)
+    """round(clamp(v, 0, 1) * 255) as uint8, NaN as 0.
+
+    Computed as round(clamp(v * 255, 0, 255)), the same bytes (checked for every float in [0, 1]), in place;
+    fmax/fmin read NaN as the other operand, so NaN becomes 0 without a separate pass."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        t = np.multiply(color, F32(255), dtype=F32)
+    np.fmax(t, F32(0), out=t)
+    np.fmin(t, F32(255), out=t)
+    np.rint(t, out=t)
+    return t.astype(np.uint8)
 
 
 def fragment_order(pixel: np.ndarray, prim: np.ndarray) -> np.ndarray:
@@ -184,13 +192,14 @@ def merge(target: Target, pixel: np.ndarray, prim: np.ndarray, depth: np.ndarray
         return
     order, rounds = _sorted_rounds(target, pixel, prim)
     pixel, depth = _pick(pixel, order), _pick(depth, order)
-    src = unit(_pick(color, order).astype(F32, copy=False))
     test = DEPTH_TESTS[state.z_func] if state.z_enable else None
     write_depth = state.z_enable and state.z_write
     mask = np.array([(state.color_write >> c) & 1 for c in range(4)], dtype=bool)
     words = target.color.view(np.uint32).reshape(-1)  # a view: writes land in the target
-    # Without blending a fragment's bytes do not depend on the target: convert them all at once.
-    opaque = None if state.alpha_blend else _words(np.rint(src * F32(255)).astype(np.uint8))
+    # Without blending a fragment's bytes do not depend on the target: convert them all at once, then
+    # permute 32-bit words rather than float rows.
+    src = unit(_pick(color, order).astype(F32, copy=False)) if state.alpha_blend else None
+    opaque = None if state.alpha_blend else _pick(_words(to_bytes(color)), order)
     for sel in rounds:
         p, d = _pick(pixel, sel), _pick(depth, sel)
         if test is not None:
@@ -203,10 +212,11 @@ def merge(target: Target, pixel: np.ndarray, prim: np.ndarray, depth: np.ndarray
                 target.depth[p] = d
         if not mask.any() or p.size == 0:
             continue
-        if opaque is None:
+        if src is not None:
             dst = np.take(target.color, p, axis=0).astype(F32) / F32(255)
             out = _words(to_bytes(blend(_pick(src, sel), dst, state)))
         else:
+            assert opaque is not None
             out = _pick(opaque, sel)
         if not mask.all():
             old = np.take(target.color, p, axis=0)

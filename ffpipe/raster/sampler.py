@@ -124,42 +124,44 @@ class Sampler:
 
     # ------------------------------------------------------------------ one level
 
-    def _fetch(self, level: _Level, xs: list[np.ndarray], ys: list[np.ndarray]) -> np.ndarray:
-        """Texels (N, taps, 4) at the integer coordinates (xs[k], ys[k]) of each tap k, in one gather."""
+    def _fetch(self, level: _Level, xs: list[np.ndarray], ys: list[np.ndarray]) -> list[np.ndarray]:
+        """Texels (N, 4) at the integer coordinates (xs[k], ys[k]) of each tap k."""
         st = self.state
         ax = {id(x): address(x, level.width, st.address_u) for x in xs}  # each distinct column once
         ay = {id(y): address(y, level.height, st.address_v) for y in ys}
-        index = np.stack([ay[id(y)][0] * level.width + ax[id(x)][0] for x, y in zip(xs, ys, strict=True)], axis=1)
-        texels = np.take(level.data, index, axis=0)
-        if st.address_u == TADDRESS["BORDER"] or st.address_v == TADDRESS["BORDER"]:
-            outside = np.zeros(index.shape, dtype=bool)
-            for k, (x, y) in enumerate(zip(xs, ys, strict=True)):
-                for flags in (ax[id(x)][1], ay[id(y)][1]):
-                    if flags is not None:
-                        outside[:, k] |= flags
-            texels = np.where(outside[:, :, None], self.border[None, None, :], texels)
-        return texels
+        border = st.address_u == TADDRESS["BORDER"] or st.address_v == TADDRESS["BORDER"]
+        taps = []
+        for x, y in zip(xs, ys, strict=True):
+            (col, out_x), (row, out_y) = ax[id(x)], ay[id(y)]
+            texels = np.take(level.data, row * level.width + col, axis=0)
+            if border:
+                outside = out_x if out_y is None else (out_y if out_x is None else (out_x | out_y))
+                if outside is not None:
+                    texels = np.where(outside[:, None], self.border[None, :], texels)
+            taps.append(texels)
+        return taps
 
     def _filter(self, level: _Level, uv: np.ndarray, linear: bool) -> np.ndarray:
         u = uv[:, 0] * F32(level.width)
         v = uv[:, 1] * F32(level.height)
         if not linear:
-            return self._fetch(level, [_texel_index(u)], [_texel_index(v)])[:, 0]
+            return self._fetch(level, [_texel_index(u)], [_texel_index(v)])[0]
         su, sv = u - F32(0.5), v - F32(0.5)
         fl_u, fl_v = np.floor(su), np.floor(sv)
         x0, y0 = _floor_index(fl_u), _floor_index(fl_v)
         x1, y1 = x0 + 1, y0 + 1
-        fu = (su - fl_u)[:, None]
-        fv = (sv - fl_v)[:, None]
-        t = self._fetch(level, [x0, x1, x0, x1], [y0, y0, y1, y1])
+        t00, t10, t01, t11 = self._fetch(level, [x0, x1, x0, x1], [y0, y0, y1, y1])
         one = F32(1.0)
+        # The weights repeated for the 4 channels, so that every product below runs on two arrays of the same
+        # contiguous shape (broadcasting an (N, 1) column would make NumPy loop over rows of 4).
+        fu, fv = (np.repeat(f, 4).reshape(-1, 4) for f in (su - fl_u, sv - fl_v))
         gu, gv = one - fu, one - fv
         # top = t00 (1 - fu) + t10 fu, bottom likewise, then blended by fv: the same float32 operations in
         # the same order as a GPU's bilinear filter, written with out= to spare temporaries.
-        top = np.multiply(t[:, 0], gu)
-        top += t[:, 1] * fu
-        bottom = np.multiply(t[:, 2], gu)
-        bottom += t[:, 3] * fu
+        top = np.multiply(t00, gu)
+        top += t10 * fu
+        bottom = np.multiply(t01, gu)
+        bottom += t11 * fu
         top *= gv
         bottom *= fv
         top += bottom

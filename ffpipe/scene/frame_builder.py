@@ -6,10 +6,13 @@ size) becomes a UsageError before any back end runs.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
+import numpy as np
+
 from ..diagnostics import EffectError, UsageError
+from ..ffp.states import MISSING_VERTEX_COLORS
 from ..frame import PIXEL_CENTER_MODES, DrawPass, Frame, Geometry
 from ..ir.module import Effect, Pass, Technique
 from .bind import Override, UniformBinder, parse_overrides
@@ -30,8 +33,23 @@ def pick_technique(effect: Effect, name: str | None) -> Technique:
         raise UsageError(f"{effect.path}: no technique '{name}'; available: {available}") from None
 
 
+def with_default_colors(geometry: Geometry, passes: Iterable[Pass]) -> Geometry:
+    """The geometry with D3D9's default for each vertex colour (COLOR0, COLOR1) a pass reads and the mesh
+    lacks, as a constant attribute: a vertex without a diffuse colour is white, one without a specular
+    colour (0, 0, 0, 1) (spec.md section 1). The mesh itself is not changed."""
+    wanted = {v.semantic for p in passes if p.vertex is not None for v in p.vertex.inputs}
+    missing = sorted(s for s in wanted if s in MISSING_VERTEX_COLORS and s not in geometry.attributes)
+    if not missing:
+        return geometry
+    count = next(iter(geometry.attributes.values())).shape[0] if geometry.attributes else 0
+    attributes = dict(geometry.attributes)
+    for semantic in missing:
+        attributes[semantic] = np.tile(np.array(MISSING_VERTEX_COLORS[semantic], np.float32), (count, 1))
+    return Geometry(attributes, geometry.indices)
+
+
 def check_attributes(pass_: Pass, geometry: Geometry, mesh_spec: str) -> None:
-    """Every vertex input of the pass must be an attribute of the mesh."""
+    """Every vertex input of the pass must be an attribute of the mesh (after `with_default_colors`)."""
     program = pass_.vertex
     inputs = program.inputs if program else []
     missing = [v.semantic for v in inputs if v.semantic not in geometry.attributes]
@@ -74,12 +92,15 @@ def build_frame(effect: Effect, technique_name: str | Technique | None, mesh_spe
     geometry = make_mesh(mesh_spec, base_dir)
     matrices = scene if scene is not None else scene_for(mesh_spec, geometry, (w, h))
     binder = UniformBinder(effect, SceneContext(matrices, float(time)), overrides)
-    draws = []
-    for pass_ in technique.passes if passes is None else passes:
+    drawn = technique.passes if passes is None else passes
+    for pass_ in drawn:
         if pass_.vertex is None or pass_.fragment is None:
             raise EffectError(f"pass '{pass_.name}' of technique '{technique.name}' has no "
                               f"{'vertex' if pass_.vertex is None else 'fragment'} program: "
                               "it must be lowered (ffp.lower_pass) before a frame is built", pass_.span)
+    geometry = with_default_colors(geometry, drawn)
+    draws = []
+    for pass_ in drawn:
         check_attributes(pass_, geometry, mesh_spec)
         samplers = resolve_textures(effect, pass_, textures, uniforms_for=binder.program)
         draws.append(DrawPass(pass_, binder.pass_(pass_), samplers))

@@ -128,3 +128,20 @@ def fragment_bytes(states: dict[str, object], textures: dict[int, object] | None
     effect, p, _ = lower(states, **kw)
     out, _ = run_fragment(effect, p, textures, inputs)
     return out[0]
+
+
+# A world-view-projection that scales by (2, 3, 4) and translates by (1, 2, 3) (D3DX rows: translation in row 3).
+WVP = np.array([[2, 0, 0, 0], [0, 3, 0, 0], [0, 0, 4, 0], [1, 2, 3, 1]], np.float32)
+# World-view: translate by (0, 0, 5), so the eye sees the origin 5 units ahead (down +z).
+WV = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 5, 1]], np.float32)
+
+
+def run_vertex(p: Pass, inputs: dict[str, object], uniforms: dict[str, np.ndarray] | None = None,
+               effect: Effect | None = None) -> dict[str, np.ndarray]:
+    """Evaluate the lowered vertex program (matrices WVP / WV, constants from the pass)."""
+    u = {"ffp_worldviewproj": WVP, "ffp_worldview": WV, "ffp_worldviewit": WV, **(uniforms or {})}
+    consts = uniforms_of(effect, p) if effect is not None else \
+        {k: np.array(v, np.float32) for k, v in p.constants.items() if not isinstance(v, ParamRef)}
+    needed = {v.name: u[v.name] if v.name in u else consts[v.name] for v in p.vertex.uniforms}
+    return evaluate(p.vertex, {k: np.atleast_2d(np.asarray(v, np.float32)) for k, v in inputs.items()},
+                    needed).outputs

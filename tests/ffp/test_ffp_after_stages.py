@@ -90,3 +90,12 @@ def test_alpha_test_always_and_disabled_emit_no_discard() -> None:
 def test_alpha_ref_is_a_uniform_so_programs_are_shared_across_values() -> None:
     _, p, _ = lower({**SELECT_DIFFUSE, "AlphaTestEnable": True, "AlphaFunc": "LESS", "AlphaRef": 0x80})
     assert p.constants["ffp_alpharef"] == (128.0,)
+
+
+def test_table_fog_under_a_vertex_shader_warns_that_the_vertex_fog_is_used() -> None:
+    # D3D9 computes table (pixel) fog from depth even with a vertex shader; ffpipe uses FOG0 and says so.
+    out, _, diags = run({**SELECT_DIFFUSE, **FOG, "FogTableMode": "LINEAR"}, FOG0=np.array([0.25], np.float32))
+    assert tuple(out[0]) == (43, 134, 137, 89)  # the FOG0 factor, as in the test above
+    assert any("FogTableMode" in w and "not emulated" in w for w in diags.warnings)
+    _, _, diags = run({**SELECT_DIFFUSE, **FOG}, FOG0=np.array([0.25], np.float32))
+    assert not any("FogTableMode" in w for w in diags.warnings)

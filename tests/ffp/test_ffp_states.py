@@ -108,3 +108,36 @@ def test_lowering_twice_gives_the_same_pass() -> None:
     lower_pass(effect, p, Diagnostics())
     assert (len(p.fragment.body), len(p.vertex.body), dict(p.constants), dict(p.samplers)) == first
     assert p.fragment.name == "ffp_fragment"
+
+
+def test_filter_none_samples_nearest_like_the_gpu() -> None:
+    # TEXF_NONE (0) is not a valid min/mag filter; GPUs filter it as POINT (1), so the typed state says POINT.
+    _, p, diags = lower({"Texture[0]": ParamRef("T0"), "MinFilter[0]": "NONE", "MagFilter[0]": "NONE",
+                         "ColorOp[0]": "SELECTARG1"})
+    state = p.samplers["ffp_stage0"].state
+    assert (state.min_filter, state.mag_filter) == (1, 1)
+    assert not any("Filter" in w for w in diags.warnings)
+
+
+@pytest.mark.parametrize("value", ["ANISOTROPIC", "PYRAMIDALQUAD", "GAUSSIANQUAD"])
+def test_unsupported_filters_fall_back_to_bilinear_with_a_warning_at_the_state(value: str) -> None:
+    _, p, diags = lower({"Texture[0]": ParamRef("T0"), "MinFilter[0]": value, "MagFilter[0]": value,
+                         "ColorOp[0]": "SELECTARG1"})
+    state = p.samplers["ffp_stage0"].state
+    assert (state.min_filter, state.mag_filter) == (2, 2)  # LINEAR
+    # MinFilter[0] is line 3 and MagFilter[0] line 4 in ffp_kit's numbering.
+    assert any(w.startswith(f"test.fx:3:1: warning: MinFilter = {value} is not emulated") and "bilinear" in w
+               for w in diags.warnings)
+    assert any(w.startswith(f"test.fx:4:1: warning: MagFilter = {value} is not emulated") for w in diags.warnings)
+
+
+def test_filter_fallback_applies_inside_a_sampler_state_bound_by_a_pixel_shader() -> None:
+    effect = Effect(SOURCE)
+    effect.samplers["S"] = SamplerDecl("S", texture="T0", states={
+        "MinFilter": StateValue(3, Span(SOURCE, 1, 7)), "MagFilter": StateValue(0)})
+    ps = Program(FRAGMENT, "ps", samplers=[Var("S", SAMPLER2D, SAMPLER)])
+    effect, p = make_pass({"PixelShader": ps}, effect=effect)
+    diags = Diagnostics()
+    lower_pass(effect, p, diags)
+    assert (p.samplers["S"].state.min_filter, p.samplers["S"].state.mag_filter) == (2, 1)
+    assert any(w.startswith("test.fx:1:7: warning: MinFilter = ANISOTROPIC") for w in diags.warnings)

@@ -3,29 +3,17 @@
 from __future__ import annotations
 
 import numpy as np
-from ffp_kit import hlsl_vertex, lower, make_pass
+import pytest
+from ffp_kit import hlsl_vertex, lower, make_pass, run_vertex
 
 from ffpipe.back.numpy import evaluate
-from ffpipe.diagnostics import Diagnostics
+from ffpipe.diagnostics import Diagnostics, EffectError
 from ffpipe.ffp import lower_pass
 from ffpipe.ir.module import ParamRef
-from ffpipe.ir.nodes import OUTPUT, UNIFORM, VERTEX, Assign, Const, Program, Var
+from ffpipe.ir.nodes import FRAGMENT, INPUT, OUTPUT, UNIFORM, VERTEX, Assign, Comment, Const, Program, Ref, Var
 from ffpipe.ir.types import FLOAT2, FLOAT4
 
-# A world-view-projection that scales by (2, 3, 4) and translates by (1, 2, 3) (D3DX rows: translation in row 3).
-WVP = np.array([[2, 0, 0, 0], [0, 3, 0, 0], [0, 0, 4, 0], [1, 2, 3, 1]], np.float32)
-# World-view: translate by (0, 0, 5), so the eye sees the origin 5 units ahead (down +z).
-WV = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 5, 1]], np.float32)
-SELECT_TEX = {"Texture[0]": ParamRef("T0"), "ColorOp[0]": "SELECTARG1", "AlphaOp[0]": "SELECTARG1",
-              "Lighting": False}
-
-
-def run_vertex(p, inputs, uniforms=None):
-    u = {"ffp_worldviewproj": WVP, "ffp_worldview": WV, "ffp_worldviewit": WV, **(uniforms or {})}
-    needed = {v.name: u[v.name] if v.name in u else np.array(p.constants[v.name], np.float32)
-              for v in p.vertex.uniforms}
-    return evaluate(p.vertex, {k: np.atleast_2d(np.asarray(v, np.float32)) for k, v in inputs.items()},
-                    needed).outputs
+SELECT_TEX = {"Texture[0]": ParamRef("T0"), "ColorOp[0]": "SELECTARG1", "AlphaOp[0]": "SELECTARG1"}
 
 
 def test_position_is_transformed_by_the_worldviewprojection_uniform() -> None:
@@ -60,11 +48,31 @@ def test_camera_space_position_normal_and_reflection() -> None:
 
 
 def test_spheremap_centre_maps_to_the_middle_of_the_texture_and_warns() -> None:
-    # r = (0, 0, -1) as above: m = 2*|r - (0, 0, 1)| = 4, (u, v) = r.xy / m + 0.5 = (0.5, 0.5)
+    # r = (0, 0, -1) as above: m = 2*|r - (0, 0, 1)| = 4, (u, v) = (0 / 4 + 0.5, 0.5 - 0 / 4) = (0.5, 0.5)
     _, p, diags = lower({**SELECT_TEX, "TexCoordIndex[0]": "SPHEREMAP"}, vertex=None)
     out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "NORMAL0": [0, 0, -1]})
     np.testing.assert_allclose(out["TEXCOORD0"][0], [0.5, 0.5, 0, 1])
-    assert any("SPHEREMAP" in w for w in diags.warnings)
+    assert any("SPHEREMAP" in w and "v = 0.5 - r.y / m" in w for w in diags.warnings)
+    assert any(isinstance(s, Comment) and "v = 0.5 - r.y / m" in s.text for s in p.vertex.body)
+
+
+S = 1.0 / np.sqrt(2.0)
+
+
+@pytest.mark.parametrize(("normal", "uv"), [
+    # Eye direction E = normalize(P_eye) = (0, 0, 1). N = (0, -1, 1)/sqrt(2): dot(E, N) = 1/sqrt(2), so
+    # r = E - 2 dot(E, N) N = (0, 0, 1) - (0, -1, 1) = (0, 1, 0), straight up. m = 2 sqrt(0 + 1 + 1) = 2.828427:
+    # u = 0.5, v = 0.5 - 1/2.828427 = 0.146447, near the top row of the image (v grows downward).
+    ((0.0, -S, S), (0.5, 0.146447)),
+    # N = (0, 1, 1)/sqrt(2): r = (0, -1, 0), straight down: v = 0.5 + 0.353553 = 0.853553 (near the bottom).
+    ((0.0, S, S), (0.5, 0.853553)),
+    # N = (-1, 0, 1)/sqrt(2): r = (1, 0, 0), to the right: u = 0.5 + 0.353553 = 0.853553, v = 0.5.
+    ((-S, 0.0, S), (0.853553, 0.5)),
+])
+def test_spheremap_reflection_up_samples_the_top_of_the_image(normal, uv) -> None:
+    _, p, _ = lower({**SELECT_TEX, "TexCoordIndex[0]": "SPHEREMAP"}, vertex=None)
+    out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "NORMAL0": list(normal)})
+    np.testing.assert_allclose(out["TEXCOORD0"][0], [*uv, 0, 1], atol=1e-6)
 
 
 def test_linear_vertex_fog_from_eye_depth() -> None:
@@ -76,16 +84,70 @@ def test_linear_vertex_fog_from_eye_depth() -> None:
     assert p.fragment.input("FOG0") is not None
 
 
-def test_lighting_true_warns_that_it_is_treated_as_false() -> None:
+def test_the_default_lighting_gives_no_warning() -> None:
+    # Lighting = TRUE is the D3D9 default; an effect that does not mention it is not told about it.
     _, _, diags = lower({"Texture[0]": ParamRef("T0")}, vertex=None)
-    assert any("Lighting" in w for w in diags.warnings)
+    assert not any("Lighting" in w for w in diags.warnings)
 
 
-def test_vertex_colours_pass_through_when_the_mesh_has_them() -> None:
-    effect, p = make_pass({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE"}, vertex=None)
-    lower_pass(effect, p, Diagnostics(), vertex_attributes={"POSITION0", "COLOR0"})
+def test_lighting_set_true_warns_that_it_is_not_emulated_at_its_span() -> None:
+    _, _, diags = lower({"Texture[0]": ParamRef("T0"), "Lighting": True}, vertex=None)
+    [w] = [w for w in diags.warnings if "Lighting" in w]
+    assert "Lighting is not emulated by ffpipe; ignored" in w and "vertex colours are used" in w
+    assert w.startswith("test.fx:3:1:")  # the second state assignment (line 3 in ffp_kit's numbering)
+    with pytest.raises(EffectError, match="Lighting is not emulated"):
+        lower({"Texture[0]": ParamRef("T0"), "Lighting": True}, vertex=None, strict=True)
+
+
+def test_lighting_false_or_under_a_vertex_shader_gives_no_warning() -> None:
+    for states, vertex in (({"Lighting": False}, None), ({"Lighting": True}, "hlsl")):
+        _, _, diags = lower({"Texture[0]": ParamRef("T0"), **states}, vertex=vertex)
+        assert not any("Lighting" in w for w in diags.warnings)
+
+
+def test_fixed_vertex_passes_the_mesh_diffuse_through_always() -> None:
+    # No vertex_attributes, no knowledge of the mesh: COLOR0 is always read (a mesh without it gets white
+    # from the frame builder).
+    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE"}, vertex=None)
+    assert p.vertex.input("COLOR0") is not None
     out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "COLOR0": [0.2, 1.5, -0.5, 1]})
     np.testing.assert_allclose(out["COLOR0"][0], [0.2, 1.0, 0.0, 1.0])  # clamped by the epilogue
+
+
+def test_fixed_vertex_reads_specular_only_when_the_pixel_stage_does() -> None:
+    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE"}, vertex=None)
+    assert p.vertex.input("COLOR1") is None and p.fragment.input("COLOR1") is None
+    for states in ({"SpecularEnable": True}, {"ColorOp[0]": "ADD", "ColorArg2[0]": "SPECULAR"},
+                   {"AlphaArg1[0]": "SPECULAR"}):
+        _, p, _ = lower({**SELECT_TEX, **states}, vertex=None)
+        assert p.vertex.input("COLOR1") is not None and p.fragment.input("COLOR1") is not None
+        out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "COLOR1": [0.25, 2.0, 0.5, 0.75]})
+        np.testing.assert_allclose(out["COLOR1"][0], [0.25, 1.0, 0.5, 0.75])
+
+
+def pixel_shader(inputs: dict[str, object]) -> Program:
+    """A compiled pixel shader reading `inputs` (COLOR0 = its last colour input; only its interface matters)."""
+    ins = [Var(f"i{k}", FLOAT4 if s.startswith("COLOR") else FLOAT2, INPUT, s) for k, s in enumerate(inputs)]
+    out = Var("o", FLOAT4, OUTPUT, "COLOR0")
+    return Program(FRAGMENT, "ps", inputs=ins, outputs=[out],
+                   body=[Assign(out, Const(FLOAT4, (0, 0, 0, 1)))] + [Assign(out, Ref(v)) for v in ins
+                                                                       if v.type == FLOAT4])
+
+
+def test_fixed_vertex_feeds_a_compiled_pixel_shader_its_colours_and_coordinates() -> None:
+    # The PS reads COLOR1 and TEXCOORD1: the fixed vertex stage writes COLOR1 and TEXCOORD1 from
+    # TexCoordIndex[1] = 0 (the mesh's TEXCOORD0).
+    ps = pixel_shader(["COLOR1", "TEXCOORD1"])
+    _, p, _ = lower({"PixelShader": ps, "TexCoordIndex[1]": 0}, vertex=None)
+    assert p.vertex.input("COLOR1") is not None
+    out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "COLOR1": [0.5, 0.5, 0.5, 1], "TEXCOORD0": [0.3, 0.6]})
+    np.testing.assert_allclose(out["TEXCOORD1"][0], [0.3, 0.6])
+    assert "TEXCOORD0" not in out
+
+
+def test_fixed_vertex_with_a_pixel_shader_that_reads_no_specular_reads_no_color1() -> None:
+    _, p, _ = lower({"PixelShader": pixel_shader(["COLOR0"])}, vertex=None)
+    assert p.vertex.input("COLOR0") is not None and p.vertex.input("COLOR1") is None
 
 
 # -- the epilogue ---------------------------------------------------------------------------------------------

@@ -1,0 +1,84 @@
+"""A fragment program under construction, shared by the stage-chain lowering and the fog / alpha-test code
+appended after a compiled pixel shader."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from ..ir.module import ParamRef
+from ..ir.nodes import FRAGMENT, INPUT, LOCAL, OUTPUT, SAMPLER, UNIFORM, Assign, Expr, Program, Stmt, Var
+from ..ir.types import SAMPLER2D, Type
+
+UniformValue = tuple[float, ...] | ParamRef
+
+
+class FragmentBuilder:
+    """A fragment program under construction: declares each input/uniform/local once, on first use.
+
+    `extending` starts from a copy of a compiled program, whose statements run first; its inputs and
+    uniforms are reused by semantic / name, and new names never clash with its own.
+    """
+
+    def __init__(self, name: str, constants: dict[str, UniformValue]):
+        self.program = Program(FRAGMENT, name)
+        self.constants = constants
+        self.prologue: list[Stmt] = []
+        self.body: list[Stmt] = []
+        self._vars: dict[tuple[str, str], Var] = {}
+        self._base: list[Stmt] = []
+        self._taken: set[str] = set()
+
+    @classmethod
+    def extending(cls, program: Program, constants: dict[str, UniformValue]) -> FragmentBuilder:
+        f = cls(program.name, constants)
+        f.program = replace(program, inputs=list(program.inputs), outputs=list(program.outputs),
+                            uniforms=list(program.uniforms), samplers=list(program.samplers),
+                            locals=list(program.locals), body=[])
+        f._base = list(program.body)
+        every = f.program.inputs + f.program.outputs + f.program.uniforms + f.program.samplers + f.program.locals
+        f._taken = {v.name for v in every}
+        for v in f.program.inputs:
+            f._vars.setdefault((INPUT, v.semantic or v.name), v)
+        for v in f.program.uniforms:
+            f._vars.setdefault((UNIFORM, v.name), v)
+        return f
+
+    def _declare(self, kind: str, name: str, type_: Type, semantic: str | None, bucket: list[Var]) -> Var:
+        key = (kind, semantic or name)
+        var = self._vars.get(key)
+        if var is None:
+            fresh, k = name, 1
+            while fresh in self._taken:
+                fresh, k = f"{name}_{k}", k + 1
+            var = Var(fresh, type_, kind, semantic)
+            self._taken.add(fresh)
+            self._vars[key] = var
+            bucket.append(var)
+        return var
+
+    def input(self, semantic: str, type_: Type) -> Var:
+        return self._declare(INPUT, semantic.lower(), type_, semantic, self.program.inputs)
+
+    def output(self, semantic: str, type_: Type) -> Var:
+        return self._declare(OUTPUT, f"out_{semantic.lower()}", type_, semantic, self.program.outputs)
+
+    def uniform(self, name: str, type_: Type, value: UniformValue) -> Var:
+        self.constants[name] = value
+        return self._declare(UNIFORM, name, type_, None, self.program.uniforms)
+
+    def sampler(self, name: str) -> Var:
+        return self._declare(SAMPLER, name, SAMPLER2D, None, self.program.samplers)
+
+    def local(self, name: str, type_: Type, init: Expr | None = None) -> Var:
+        fresh = ("local", name) not in self._vars
+        var = self._declare(LOCAL, name, type_, None, self.program.locals)
+        if fresh and init is not None:
+            self.prologue.append(Assign(var, init))
+        return var
+
+    def emit(self, stmt: Stmt) -> None:
+        self.body.append(stmt)
+
+    def finish(self) -> Program:
+        self.program.body = self._base + self.prologue + self.body
+        return self.program

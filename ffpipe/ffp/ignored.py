@@ -1,0 +1,54 @@
+"""Warnings for states ffpipe accepts but does not emulate (the IGNORED_STATES table of states.py).
+
+A state warns only where an effect sets it to a value that ignoring would get wrong, so an effect that
+spells out a harmless value stays quiet; `--strict` turns each warning into an error with the state's span.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from ..diagnostics import EffectError
+from ..ir.module import ParamRef, SamplerDecl, StateValue
+from .read import PassStates
+from .states import IGNORED_STATES, lookup_state
+
+
+def _number(states: PassStates, value: object, what: str) -> int | None:
+    """The state's value as an integer, or None when it is not known when the pass is lowered."""
+    if isinstance(value, ParamRef):
+        try:
+            value = states.parameter_value(value, what)[0]
+        except EffectError:
+            return None
+    if isinstance(value, (bool, int, float)):
+        return int(value)
+    return None
+
+
+def _check(states: PassStates, name: str, label: str, sv: StateValue, fixed_vertex: bool) -> None:
+    entry = IGNORED_STATES.get(name.lower())
+    if entry is None or (entry.fixed_vertex_only and not fixed_vertex):
+        return
+    if _number(states, sv.value, label) in entry.harmless:
+        return
+    note = f": {entry.note}" if entry.note else ""
+    states.diagnostics.warn(f"{label} is not emulated by ffpipe; ignored{note}", sv.span)
+
+
+def warn_ignored_states(states: PassStates, samplers: Iterable[SamplerDecl], fixed_vertex: bool) -> None:
+    """Warn for each ignored state the pass sets, and for each one inside the sampler_state objects it
+    binds (`fixed_vertex`: the pass uses the fixed-function vertex stage)."""
+    for (name, index), sv in states.pass_.states.items():
+        d = lookup_state(name)
+        label = f"{name}[{index}]" if d is not None and d.indexed and index is not None else name
+        _check(states, name, label, sv, fixed_vertex)
+    seen: set[str] = set()
+    for decl in samplers:
+        if decl.name in seen:
+            continue
+        seen.add(decl.name)
+        for key, sv in decl.states.items():
+            d = lookup_state(key)
+            if d is not None:
+                _check(states, d.name, f"{d.name} (in sampler '{decl.name}')", sv, fixed_vertex)
