@@ -103,7 +103,7 @@ class GpuBackend:
               half: tuple[np.float32, np.float32], uploaded: dict[int, Any]) -> None:
         glsl = emit_pass(draw.pass_, TARGET)
         program = rt.programs.get(glsl.vertex, glsl.fragment)
-        _set_uniforms(program, glsl, draw, half)
+        _set_uniforms(program, glsl, draw, half, fbo.size)
         self._bind_samplers(rt, program, glsl, draw, uploaded)
         render_state.apply(rt.ctx, rt.gl, fbo, draw.pass_.render)
         name = draw.pass_.vertex.name if draw.pass_.vertex else ""
@@ -139,7 +139,8 @@ def _image(image: TextureImage) -> TextureImage:
     return image
 
 
-def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.float32, np.float32]) -> None:
+def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.float32, np.float32],
+                  size: tuple[int, int]) -> None:
     for glsl_name, var in glsl.uniforms.items():
         if var.name not in draw.uniforms:
             raise FfpipeError(f"pass '{draw.pass_.name}' has no value for uniform '{var.name}'", var.span)
@@ -154,3 +155,6 @@ def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.f
     member = program.get(glsl.half_pixel, None)
     if member is not None:
         member.value = (float(half[0]), float(half[1]))
+    member = program.get(conventions.VIEWPORT_UNIFORM, None)
+    if member is not None:
+        member.value = tuple(float(n) for n in size)

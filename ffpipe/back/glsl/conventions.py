@@ -108,6 +108,16 @@ def clip_space_epilogue(position: str) -> list[str]:
     ]
 
 
+VIEWPORT_UNIFORM = "u_viewport"  # (width, height) in pixels, for VPOS
+
+
+def vpos(components: int) -> str:
+    """D3D9 VPOS, the pixel's integer position with y down, from GL's gl_FragCoord (centres at +0.5, y up)."""
+    xy = f"vec2(gl_FragCoord.x - 0.5, {VIEWPORT_UNIFORM}.y - gl_FragCoord.y - 0.5)"
+    return xy if components == 2 else f"vec{components}({xy}{', 0.0' if components > 2 else ''}" + \
+        (", 1.0)" if components == 4 else ")")
+
+
 def rows_top_first(pixels: np.ndarray) -> np.ndarray:
     """GL readback returns the bottom row first; ffpipe images have row 0 at the top of the screen."""
     return np.ascontiguousarray(pixels[::-1])

@@ -39,6 +39,7 @@ class GlslStage:
     input_types: dict[str, Type] = field(default_factory=dict)
     outputs: dict[str, str] = field(default_factory=dict)
     output_types: dict[str, Type] = field(default_factory=dict)
+    reads_vpos: bool = False  # the fragment shader needs the viewport uniform
 
 
 @dataclass
@@ -99,7 +100,7 @@ def emit_program(program: Program, target: str = "glsl330", *, varying_types: di
 
 def _uniform_names(programs: list[Program]) -> dict[str, str]:
     """IR uniform name -> GLSL name, shared by the stages of a pass (one name, one type)."""
-    table = names.NameTable(reserved=(conventions.HALF_PIXEL_UNIFORM,))
+    table = names.NameTable(reserved=(conventions.HALF_PIXEL_UNIFORM, conventions.VIEWPORT_UNIFORM))
     out: dict[str, str] = {}
     types: dict[str, Var] = {}
     for p in programs:
@@ -163,8 +164,8 @@ class _StageEmitter:
         self.uniform_names = uniform_names
         self.sampler_names = sampler_names
         self.pass_name = pass_name
-        reserved = (conventions.HALF_PIXEL_UNIFORM, FRAGMENT_OUTPUT, *uniform_names.values(),
-                    *sampler_names.values())
+        reserved = (conventions.HALF_PIXEL_UNIFORM, conventions.VIEWPORT_UNIFORM, FRAGMENT_OUTPUT,
+                    *uniform_names.values(), *sampler_names.values())
         self.names = names.NameTable(reserved=reserved)
         self.read = usage.reads(program.body)
         self.written = usage.writes(program.body)
@@ -205,7 +206,8 @@ class _StageEmitter:
                            epilogue=conventions.clip_space_epilogue(position))
             self.stage.source = templates.render("vertex.glsl.j2", **context)
         else:
-            context.update(output=FRAGMENT_OUTPUT)
+            context.update(output=FRAGMENT_OUTPUT,
+                           viewport=conventions.VIEWPORT_UNIFORM if self.stage.reads_vpos else None)
             self.stage.source = templates.render("fragment.glsl.j2", **context)
         return self.stage
 
@@ -298,6 +300,14 @@ class _StageEmitter:
             if id(v) not in self.read:
                 continue
             sem = self._semantic(v)
+            if sem == "VPOS0":  # a system value, not a varying
+                if v.type.base != "float" or v.type.size not in (2, 3, 4):
+                    raise FfpipeError(f"fragment input '{v.name}' : VPOS must be float2..float4", v.span)
+                copy = self.names.bind(v, self.names.fresh(names.INPUT_COPY, sem))
+                self.locals.append({"type": self._type(v), "name": copy, "init": conventions.vpos(v.type.size),
+                                    "comment": "D3D9 pixel position, y down"})
+                self.stage.reads_vpos = True
+                continue
             if self.varying_types is not None and sem not in self.varying_types:
                 copy = self.names.bind(v, self.names.fresh(names.INPUT_COPY, sem))
                 self.locals.append({"type": self._type(v), "name": copy, "init": _default_input(v.type),
