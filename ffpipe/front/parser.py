@@ -466,6 +466,18 @@ def _syntax_error(
     return EffectError(f"unexpected {_describe_token(tok)}; expected {_describe_expected(expected)}", span)
 
 
+# HLSL keywords of constructs ffpipe does not lower; named so the error says so instead of a parse error.
+UNSUPPORTED_KEYWORDS = {
+    "while": "while loops are not supported (a for loop with constant bounds is unrolled)",
+    "do": "do-while loops are not supported (a for loop with constant bounds is unrolled)",
+    "switch": "switch statements are not supported (use if/else)",
+    "case": "switch statements are not supported (use if/else)",
+    "break": "break is not supported (loops are unrolled; use if)",
+    "continue": "continue is not supported (loops are unrolled; use if)",
+    "asm": "asm blocks are not supported (write the shader in HLSL)",
+}
+
+
 def _parse(pre: Preprocessed, start: str):
     """Run the parser over preprocessed text, turning lark's exceptions into located EffectErrors."""
     interactive = _lark().parse_interactive(pre.text, start=start)
@@ -475,6 +487,9 @@ def _parse(pre: Preprocessed, start: str):
     try:
         for tok in interactive.iter_parse():
             prev, current = current, tok
+            if tok.type == "NAME" and tok.value in UNSUPPORTED_KEYWORDS:
+                raise EffectError(f"'{tok.value}': {UNSUPPORTED_KEYWORDS[tok.value]}",
+                                  pre.span(tok.line, tok.column, len(tok.value)))
             if tok.type == "LBRACE":
                 open_braces.append(tok)
             elif tok.type == "RBRACE" and open_braces:

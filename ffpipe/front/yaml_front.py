@@ -92,8 +92,11 @@ def _state(source: Source, key: yaml.ScalarNode, value: yaml.Node) -> ast.StateA
     if isinstance(value, yaml.SequenceNode):
         items: list[ast.Expr] = []
         for item in value.value:
-            text = _scalar_text(source, item, f"an item of '{key.value}'")
-            items.append(parse_number(text, _node_span(source, item)))
+            text = _scalar_text(source, item, f"an item of '{key.value}'").strip()
+            item_span = _node_span(source, item)
+            sign = text[:1] if text[:1] in "+-" else ""
+            number: ast.Expr = parse_number(text[len(sign):].lstrip(), item_span)
+            items.append(ast.UnaryExpr("-", number, item_span) if sign == "-" else number)
         sv: ast.StateValueExpr = ast.SVList(items, _node_span(source, value))
     else:
         text = _scalar_text(source, value, f"the value of '{key.value}'")

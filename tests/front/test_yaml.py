@@ -130,3 +130,13 @@ def test_yaml_tags_are_never_constructed():
     # the tag is inert and 'code' is simply not HLSL text.
     text = "code: !!python/object/apply:os.system ['true']\n"
     assert error(text).splitlines()[0] == "e.yaml:1:7: error: 'code' must be a block of HLSL text (code: |)"
+
+
+def test_yaml_list_values_may_be_negative():
+    yaml_text = YAML.replace("Constant[1]: [0.5, 0.25, 0, 1]",
+                             "BumpEnvMat00[1]: [-0.5]\n        Constant[1]: [-0.5, +0.25, 0, 1]")
+    fx_text = FX.replace("Constant[1] = {0.5, 0.25, 0, 1};",
+                         "BumpEnvMat00[1] = {-0.5}; Constant[1] = {-0.5, 0.25, 0, 1};")
+    assert plain_states(parse_yaml(yaml_text, "e.yaml")) == plain_states(parse_text(fx_text, "e.fx"))
+    states = parse_yaml(yaml_text, "e.yaml").techniques[0].passes[0].states
+    assert states[("Constant", 1)].value[:2] == (-0.5, 0.25)
