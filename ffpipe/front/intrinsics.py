@@ -9,31 +9,10 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from ..diagnostics import Diagnostics, EffectError, Span
-from ..ir.nodes import Binary, Call, Expr, Sample, Var
+from ..ir.nodes import COMPONENTWISE, UNARY_COMPONENTWISE, Binary, Call, Expr, Sample, Var
 from ..ir.types import BOOL, FLOAT, Type, mat, vec
 from .conversions import check_numeric, convert, match_shapes, with_base
 
-# Per-component functions of one argument (scalar or vector).
-UNARY = (
-    "saturate",
-    "abs",
-    "sqrt",
-    "rsqrt",
-    "exp",
-    "exp2",
-    "log",
-    "log2",
-    "sin",
-    "cos",
-    "tan",
-    "frac",
-    "floor",
-    "ceil",
-    "sign",
-    "normalize",
-)
-# Per-component functions of several arguments of one shape (scalars broadcast).
-COMPONENTWISE = {"max": 2, "min": 2, "pow": 2, "step": 2, "fmod": 2, "clamp": 3, "lerp": 3, "smoothstep": 3}
 SAMPLE_FUNCTIONS = {"tex2D": "plain", "tex2Dproj": "proj", "tex2Dbias": "bias", "tex2Dlod": "lod"}
 
 
@@ -171,7 +150,7 @@ def _mul(site: CallSite, args: list[Expr]) -> Expr:
 
 
 CHECKERS: dict[str, Callable[[CallSite, list[Expr]], Expr]] = {
-    **{name: _unary for name in UNARY},
+    **{name: _unary for name in UNARY_COMPONENTWISE},
     **{name: _componentwise for name in COMPONENTWISE},
     "dot": _dot,
     "cross": _cross,

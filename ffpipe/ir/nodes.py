@@ -111,6 +111,12 @@ INTRINSICS = (
     "floor", "ceil", "step", "smoothstep", "sign", "fmod", "transpose", "any", "all",
 )
 
+# Classes of intrinsics by how they type-check (the front end and the validator both read these).
+UNARY_COMPONENTWISE = ("saturate", "abs", "sqrt", "rsqrt", "exp", "exp2", "log", "log2", "sin", "cos", "tan",
+                       "frac", "floor", "ceil", "sign", "normalize")
+# Per-component functions of several arguments of one shape -> their argument count.
+COMPONENTWISE = {"max": 2, "min": 2, "pow": 2, "step": 2, "fmod": 2, "clamp": 3, "lerp": 3, "smoothstep": 3}
+
 
 @dataclass(eq=False)
 class Call(Expr):

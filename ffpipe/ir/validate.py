@@ -16,25 +16,6 @@ from .types import BOOL, FLOAT, Type, mat, vec
 # rasterizer supplies them.
 FRAGMENT_DEFAULT_INPUTS = ("COLOR0", "COLOR1", "VPOS0", "VFACE0")
 
-_UNARY_FLOAT = (
-    "saturate",
-    "abs",
-    "sqrt",
-    "rsqrt",
-    "exp",
-    "exp2",
-    "log",
-    "log2",
-    "sin",
-    "cos",
-    "tan",
-    "frac",
-    "floor",
-    "ceil",
-    "sign",
-    "normalize",
-)
-_COMPONENTWISE = {"max": 2, "min": 2, "pow": 2, "step": 2, "fmod": 2, "clamp": 3, "lerp": 3, "smoothstep": 3}
 
 
 class _Checker:
@@ -240,11 +221,11 @@ class _Checker:
                 raise self.fail(f"'{f}' of a matrix")
             return Type("float", shape)
 
-        if f in _UNARY_FLOAT:
+        if f in ir.UNARY_COMPONENTWISE:
             arity(1)
             return same_shape()
-        if f in _COMPONENTWISE:
-            arity(_COMPONENTWISE[f])
+        if f in ir.COMPONENTWISE:
+            arity(ir.COMPONENTWISE[f])
             return same_shape()
         if f in ("dot", "distance"):
             arity(2)
