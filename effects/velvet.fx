@@ -20,7 +20,7 @@ float4 MakeVelvetLookup(float2 uv : POSITION, float2 texelSize : PSIZE) : COLOR
     float3 dark  = float3(0.16, 0.18, 0.24);
     float3 light = float3(0.78, 0.82, 0.92);
     float3 ramp = lerp(dark, light, uv.x);
-    float highlight = saturate(1.0 - 16.0 * abs(uv.x - uv.y));
+    float highlight = saturate(1.0 - 32.0 * abs(uv.x - uv.y));
     float alpha = 0.25 + 0.75 * highlight;
     return float4(ramp, alpha);
 }

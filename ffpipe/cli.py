@@ -83,10 +83,10 @@ def _load(args: argparse.Namespace, diag: Diagnostics):
     return load(args.effect, diagnostics=diag)
 
 
-def _save_png(image, path: Path) -> None:
+def _save_png(image, path: Path, opaque: bool = False) -> None:
     from .imageio import save_png
 
-    save_png(image, path)
+    save_png(image, path, opaque=opaque)
 
 
 def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
@@ -101,7 +101,7 @@ def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
 def cmd_render(args: argparse.Namespace, diag: Diagnostics) -> int:
     effect = _load(args, diag)
     image = api.render(effect, _options(args), args.backend)
-    _save_png(image, Path(args.output))
+    _save_png(image, Path(args.output), opaque=args.opaque)
     print(args.output)
     return EXIT_OK
 
@@ -235,6 +235,8 @@ def parser() -> argparse.ArgumentParser:
     _add_render_options(p)
     p.add_argument("--backend", choices=api.BACKENDS, default="gpu")
     p.add_argument("-o", "--output", default="out.png")
+    p.add_argument("--opaque", action="store_true",
+                   help="write RGB, as a display shows the frame (default: RGBA with the render target's alpha)")
     p.set_defaults(run=cmd_render)
 
     p = sub.add_parser("verify", help="render on both back ends and compare")

@@ -81,7 +81,7 @@ def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] 
         figures.append((file, image, caption))
 
     written = [save_png(lookup, out_dir / "lookup.png")]
-    written += [save_png(image, out_dir / file) for file, image, _ in figures]
+    written += [save_png(image, out_dir / file, opaque=True) for file, image, _ in figures]
     panels = [(lookup, "Figure 1: lookup texture, colour | alpha")] + [(img, cap) for _, img, cap in figures]
     title = f"ffpipe: Anisotropic Lighting using HLSL (NVIDIA 2004), velvet.fx on the {backend_name} back end"
     written.append(save_png(contact_sheet(panels, title), out_dir / "sheet.png"))

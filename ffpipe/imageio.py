@@ -12,10 +12,16 @@ from PIL import Image, UnidentifiedImageError
 from .diagnostics import UsageError
 
 
-def save_png(image: np.ndarray, path: str | Path) -> Path:
-    """Write (H, W, 4) or (H, W, 3) uint8 to `path` through a temporary file, so no half-written PNG is left."""
+def save_png(image: np.ndarray, path: str | Path, *, opaque: bool = False) -> Path:
+    """Write (H, W, 4) or (H, W, 3) uint8 to `path` through a temporary file, so no half-written PNG is left.
+
+    `opaque` drops alpha and writes RGB: what a display shows of a render target (D3D9 presents an
+    X8R8G8B8 back buffer), rather than the render target's alpha, which viewers composite over white.
+    """
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
+    if opaque:
+        image = image[..., :3]
     mode = "RGBA" if image.shape[2] == 4 else "RGB"
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=target.parent)
     try:

@@ -149,3 +149,18 @@ def test_bad_options_exit_2(argv):
     with pytest.raises(SystemExit) as exc:
         main(argv)
     assert exc.value.code == 2
+
+
+def test_render_opaque_writes_rgb_as_a_display_shows_it(capsys, tmp_path, velvet_path):
+    from PIL import Image
+
+    rgba, rgb = tmp_path / "rgba.png", tmp_path / "rgb.png"
+    for out, extra in ((rgba, []), (rgb, ["--opaque"])):
+        code, _, err = run(capsys, "render", velvet_path, "--backend", "interp", "--size", "32x32", "--mesh", "quad",
+                           "--set", "LightDir=1,0,0", "--set", "EyePos=0,0,-10", "-o", out, *extra)
+        assert code == 0, err
+    with Image.open(rgba) as a, Image.open(rgb) as b:
+        assert (a.mode, b.mode) == ("RGBA", "RGB")
+        # the render target's alpha is the lookup's 64 (N.L = 0, off the diagonal); RGB is the same either way
+        assert a.getpixel((16, 16))[3] == 64
+        assert a.getpixel((16, 16))[:3] == b.getpixel((16, 16))

@@ -2,7 +2,7 @@
 
 Lookup texture (velvet.fx): texel (i, j) of 256x256 sits at u = (i+0.5)/256, v = (j+0.5)/256;
 ramp = dark + (light - dark) * u with dark = (0.16, 0.18, 0.24), light = (0.78, 0.82, 0.92);
-alpha = 0.25 + 0.75 * saturate(1 - 16 * |u - v|); stored as round(x * 255).
+alpha = 0.25 + 0.75 * saturate(1 - 32 * |u - v|); stored as round(x * 255).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ def test_lookup_texel_off_the_diagonal_has_the_quarter_baseline(velvet):
     from ffpipe.scene.textures import bake_texture
 
     texels = bake_texture(velvet.textures["VelvetLookup"]).levels[0]
-    # row j = 200 (v = 0.78320), column i = 10 (u = 0.041016): |u - v| > 1/16 -> alpha = 0.25 -> 63.75 -> 64
+    # row j = 200 (v = 0.78320), column i = 10 (u = 0.041016): |u - v| > 1/32 -> alpha = 0.25 -> 63.75 -> 64
     # r = 0.16 + 0.62*0.041016 = 0.185430 -> 47.28 -> 47; g = 0.18 + 0.64*0.041016 = 0.206250 -> 52.59 -> 53
     # b = 0.24 + 0.68*0.041016 = 0.267891 -> 68.31 -> 68
     assert tuple(texels[200, 10]) == (47, 53, 68, 64)

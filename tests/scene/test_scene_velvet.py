@@ -25,7 +25,7 @@ def test_velvet_lookup_bakes_to_the_formula(velvet):
     uu, vv = np.meshgrid(u, u)  # column i -> u, row j -> v (row 0 on top)
     dark, light = np.array([0.16, 0.18, 0.24]), np.array([0.78, 0.82, 0.92])
     ramp = dark + (light - dark) * uu[..., None]
-    alpha = 0.25 + 0.75 * np.clip(1 - 16 * np.abs(uu - vv), 0, 1)
+    alpha = 0.25 + 0.75 * np.clip(1 - 32 * np.abs(uu - vv), 0, 1)
     expected = np.rint(np.clip(np.concatenate([ramp, alpha[..., None]], axis=2), 0, 1) * 255)
     diff = np.abs(level.astype(int) - expected.astype(int))
     assert diff.max() <= 1  # float32 evaluation may land on the other side of a .5
