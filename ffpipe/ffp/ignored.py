@@ -10,6 +10,7 @@ from collections.abc import Iterable
 
 from ..diagnostics import EffectError
 from ..ir.module import ParamRef, SamplerDecl, StateValue
+from ..ir.nodes import Program
 from .read import PassStates
 from .states import IGNORED_STATES, lookup_state
 
@@ -30,6 +31,10 @@ def _check(states: PassStates, name: str, label: str, sv: StateValue, fixed_vert
     entry = IGNORED_STATES.get(name.lower())
     if entry is None or (entry.fixed_vertex_only and not fixed_vertex):
         return
+    if entry.enabled_by is not None:
+        switch = states.pass_.states.get((entry.enabled_by, None))
+        if switch is None or not _number(states, switch.value, entry.enabled_by):
+            return  # D3D9 does not read it either
     if _number(states, sv.value, label) in entry.harmless:
         return
     note = f": {entry.note}" if entry.note else ""
@@ -52,3 +57,15 @@ def warn_ignored_states(states: PassStates, samplers: Iterable[SamplerDecl], fix
             d = lookup_state(key)
             if d is not None:
                 _check(states, d.name, f"{d.name} (in sampler '{decl.name}')", sv, fixed_vertex)
+
+
+# Pixel-shader inputs the rasterizers do not produce (they read 0), with what D3D9 gives instead.
+UNEMULATED_INPUTS = {"VFACE0": "VFACE (positive on front faces, negative on back faces)"}
+
+
+def warn_unemulated_inputs(states: PassStates, fragment: Program) -> None:
+    """Warn for each system-value input of a compiled pixel shader that both back ends read as 0."""
+    for var in fragment.inputs:
+        if var.semantic in UNEMULATED_INPUTS:
+            states.diagnostics.warn(f"{UNEMULATED_INPUTS[var.semantic]} is not emulated by ffpipe; it reads 0",
+                                    var.span)

@@ -9,7 +9,7 @@ from ..ir.nodes import Program
 from .after_pixel import extend_pixel_shader
 from .chain import Stage, read_chain, reads_specular
 from .epilogue import vertex_epilogue
-from .ignored import warn_ignored_states
+from .ignored import warn_ignored_states, warn_unemulated_inputs
 from .read import PassStates
 from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
@@ -105,6 +105,7 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics) -> None:
     else:
         fragment = extend_pixel_shader(states, shader, constants, outputs)
         samplers.update(resolver.program_bindings(fragment))
+        warn_unemulated_inputs(states, fragment)
     if vertex.samplers:
         samplers.update(resolver.program_bindings(vertex))
     warn_ignored_states(states, resolver.used, fixed_vertex)

@@ -200,20 +200,21 @@ FILTER_FALLBACK: dict[int, tuple[int, str | None]] = {
 class IgnoredState:
     """A state ffpipe accepts but does not emulate. Setting it to a value outside `harmless` (values with
     which ignoring it renders what D3D9 renders) warns; `fixed_vertex_only`: D3D9 itself reads it only in
-    the fixed-function vertex stage, so under a vertex shader it is ignored there too. `note` ends the
-    warning."""
+    the fixed-function vertex stage, so under a vertex shader it is ignored there too; `enabled_by`: D3D9
+    reads it only while that boolean state is TRUE. `note` ends the warning."""
 
     name: str
     harmless: tuple[int, ...] = ()
     fixed_vertex_only: bool = False
     note: str = ""
+    enabled_by: str | None = None
 
 
 _IGNORED = [
     IgnoredState("SeparateAlphaBlendEnable", (0,), note="alpha blends with SrcBlend, DestBlend and BlendOp"),
-    IgnoredState("SrcBlendAlpha"),
-    IgnoredState("DestBlendAlpha"),
-    IgnoredState("BlendOpAlpha"),
+    IgnoredState("SrcBlendAlpha", enabled_by="SeparateAlphaBlendEnable"),
+    IgnoredState("DestBlendAlpha", enabled_by="SeparateAlphaBlendEnable"),
+    IgnoredState("BlendOpAlpha", enabled_by="SeparateAlphaBlendEnable"),
     IgnoredState("StencilEnable", (0,), note="there is no stencil buffer"),
     IgnoredState("FillMode", (ENUMS["FILL"]["SOLID"],), note="triangles are filled"),
     # D3D9 drivers shade PHONG as GOURAUD.

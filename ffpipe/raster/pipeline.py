@@ -1,8 +1,9 @@
 """The interpreter back end: a Frame drawn by the NumPy evaluator and the reference rasterizer.
 
 Per pass: vertex program over all vertices -> half-pixel offset -> clip -> setup/cull -> coverage in 2x2 quads
--> interpolation -> fragment program over every quad (helpers included, for derivatives) -> discard -> depth
-test and blending in primitive order. Shares nothing with the GLSL path but the IR.
+-> interpolation -> fragment program over the covered pixels (over whole quads, helpers included, when a
+sampler needs derivatives) -> discard -> depth test and blending in primitive order. Shares nothing with the
+GLSL path but the IR.
 """
 
 from __future__ import annotations

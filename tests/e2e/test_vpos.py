@@ -38,3 +38,16 @@ def test_vpos_glsl_passes_glslang():
     glsl = emit_pass(load_text(VPOS_FX, "vpos.fx").techniques[0].passes[0], "glsl300es")
     assert "gl_FragCoord" in glsl.fragment
     assert glslang_validate(glsl.fragment, "frag") is None
+
+
+def test_vface_is_not_emulated_so_it_warns_and_strict_refuses_it():
+    from ffpipe.diagnostics import Diagnostics, EffectError
+
+    fx = VPOS_FX.replace("float2 vpos : VPOS", "float face : VFACE").replace("vpos.x / 16.0, vpos.y / 8.0", "face, 0.0")
+    diag = Diagnostics()
+    load_text(fx, "vface.fx", diagnostics=diag)
+    assert len(diag.warnings) == 1
+    assert diag.warnings[0].startswith("vface.fx:3:")
+    assert "VFACE (positive on front faces, negative on back faces) is not emulated by ffpipe" in diag.warnings[0]
+    with pytest.raises(EffectError, match="VFACE"):
+        load_text(fx, "vface.fx", diagnostics=Diagnostics(strict=True))

@@ -23,9 +23,6 @@ def warnings_for(states: dict[str, object], vertex: object = None, **kw) -> list
 
 @pytest.mark.parametrize(("state", "value", "harmless"), [
     ("SeparateAlphaBlendEnable", True, False),
-    ("SrcBlendAlpha", "SRCALPHA", None),
-    ("DestBlendAlpha", "INVSRCALPHA", None),
-    ("BlendOpAlpha", "MAX", None),
     ("StencilEnable", True, False),
     ("FillMode", "WIREFRAME", "SOLID"),
     ("FillMode", "POINT", "SOLID"),
@@ -44,6 +41,16 @@ def test_ignored_state_warns_at_its_span_unless_harmless(state: str, value: obje
         warnings_for({state: value}, strict=True)
     if harmless is not None:
         assert not any("not emulated" in w for w in warnings_for({state: harmless}))
+
+
+@pytest.mark.parametrize(("state", "value"), [("SrcBlendAlpha", "SRCALPHA"), ("DestBlendAlpha", "INVSRCALPHA"),
+                                             ("BlendOpAlpha", "MAX")])
+def test_separate_alpha_blend_states_warn_only_when_separate_alpha_blending_is_on(state: str, value: str) -> None:
+    # D3D9 reads them only while SeparateAlphaBlendEnable is TRUE; otherwise ignoring them is exact.
+    assert not any("not emulated" in w for w in warnings_for({state: value}))
+    assert not any("not emulated" in w for w in warnings_for({"SeparateAlphaBlendEnable": False, state: value}))
+    warned = [w for w in warnings_for({"SeparateAlphaBlendEnable": True, state: value}) if "not emulated" in w]
+    assert [w.split(": warning: ")[1].split(" is ")[0] for w in warned] == ["SeparateAlphaBlendEnable", state]
 
 
 def test_phong_shading_is_gouraud_in_d3d9_so_it_is_harmless() -> None:
@@ -107,8 +114,10 @@ MATRIX = tuple(float(v) for v in (2, 0, 0, 0, 0, 3, 0, 0, 0.1, 0.2, 1, 0, 0, 0, 
 SWEEP: dict[str, tuple[object, dict[str, object]]] = {
     "ZEnable": ("FALSE", {}), "ZWriteEnable": (False, {}), "ZFunc": ("LESS", {}), "CullMode": ("NONE", {}),
     "AlphaBlendEnable": (True, {}), "SrcBlend": ("SRCALPHA", {}), "DestBlend": ("INVSRCALPHA", {}),
-    "BlendOp": ("MAX", {}), "SeparateAlphaBlendEnable": (True, {}), "SrcBlendAlpha": ("ZERO", {}),
-    "DestBlendAlpha": ("ONE", {}), "BlendOpAlpha": ("MIN", {}), "BlendFactor": ((0.5, 0.5, 0.5, 0.5), {}),
+    "BlendOp": ("MAX", {}), "SeparateAlphaBlendEnable": (True, {}),
+    "SrcBlendAlpha": ("ZERO", {"SeparateAlphaBlendEnable": True}),
+    "DestBlendAlpha": ("ONE", {"SeparateAlphaBlendEnable": True}),
+    "BlendOpAlpha": ("MIN", {"SeparateAlphaBlendEnable": True}), "BlendFactor": ((0.5, 0.5, 0.5, 0.5), {}),
     "AlphaTestEnable": (True, {"AlphaFunc": "LESS"}), "AlphaFunc": ("LESS", {"AlphaTestEnable": True}),
     "AlphaRef": (7, {"AlphaTestEnable": True, "AlphaFunc": "LESS"}), "ColorWriteEnable": ("RED", {}),
     "FogEnable": (True, {"FogVertexMode": "LINEAR"}), "FogColor": ((0.1, 0.2, 0.3, 1.0), FOG_LINEAR),
