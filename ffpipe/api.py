@@ -13,14 +13,13 @@ import numpy as np
 from .diagnostics import UsageError
 from .frame import Backend, Frame
 from .ir.module import Effect, Pass, Technique
+from .scene.frame_builder import pick_technique, technique_label
+from .verify.compare import DEFAULT_THRESHOLD, DEFAULT_THRESHOLD_REASON, compare_images, coverage_from_two_clears
 
 BACKENDS = ("gpu", "interp")
 TARGETS = ("glsl330", "glsl300es")
 # A second clear colour unlikely to be drawn: pixels equal to the clear colour in both renders are uncovered.
 PROBE_CLEAR = (1.0, 0.0, 1.0, 0.0)
-DEFAULT_THRESHOLD = 4
-THRESHOLD_REASON = ("bilinear filtering of RGBA8 texels differs by up to 1 LSB between implementations and "
-                    "MODULATE4X scales that by 4 (spec.md section 6)")
 RASTERIZER_MODEL = ("integer edge functions, 8 subpixel bits, round-half-even snapping, left/bottom owning "
                     "edges (llvmpipe's rule, spec.md section 5)")
 
@@ -40,30 +39,21 @@ class RenderOptions:
     time: float = 0.0
 
 
-def technique_label(effect: Effect, technique: Technique) -> str:
-    return technique.name or f"technique{effect.techniques.index(technique)}"
-
-
 def pass_label(technique: Technique, pass_: Pass) -> str:
     return pass_.name or f"pass{technique.passes.index(pass_)}"
 
 
 def select(effect: Effect, technique: str | None, pass_name: str | None) -> Iterator[tuple[Technique, list[Pass]]]:
     """The techniques (one, or all) and their passes (one, or all) a command works on."""
-    if not effect.techniques:
-        raise UsageError(f"{effect.path} defines no technique")
-    names = [technique_label(effect, t) for t in effect.techniques]
-    if technique is not None and technique not in names:
-        raise UsageError(f"no technique '{technique}' in {effect.path}; it has: {', '.join(names)}")
-    for tech, name in zip(effect.techniques, names, strict=True):
-        if technique is not None and name != technique:
-            continue
+    first = pick_technique(effect, technique)  # the UsageError for a missing technique
+    for tech in effect.techniques if technique is None else [first]:
         passes = tech.passes
         if pass_name is not None:
             passes = [p for p in tech.passes if pass_label(tech, p) == pass_name]
             if not passes:
                 have = ", ".join(pass_label(tech, p) for p in tech.passes)
-                raise UsageError(f"technique '{name}' has no pass '{pass_name}'; it has: {have}")
+                raise UsageError(f"technique '{technique_label(effect, tech)}' has no pass '{pass_name}'; "
+                                 f"it has: {have}")
         yield tech, passes
 
 
@@ -130,14 +120,11 @@ class VerifyResult:
     meta: dict
 
 
-def _coverage(image: np.ndarray, probe: np.ndarray, clear: np.ndarray) -> np.ndarray:
-    from .verify.compare import coverage_from_two_clears
-
-    return coverage_from_two_clears(image, probe, clear, _bytes(PROBE_CLEAR))
-
-
-def _bytes(color: tuple[float, ...]) -> np.ndarray:
-    return np.round(np.clip(np.asarray(color, np.float64), 0, 1) * 255).astype(np.uint8)
+def threshold_and_reason(threshold: int | None) -> tuple[int, str]:
+    """The threshold a comparison uses (DEFAULT_THRESHOLD unless the user set one) and why, for the report."""
+    if threshold is None:
+        return DEFAULT_THRESHOLD, DEFAULT_THRESHOLD_REASON
+    return threshold, "set with --threshold"
 
 
 def verify(effect: Effect, options: RenderOptions, threshold: int | None = None) -> list[VerifyResult]:
@@ -146,24 +133,20 @@ def verify(effect: Effect, options: RenderOptions, threshold: int | None = None)
     Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
     exactly; neither back end ever stands in for the other.
     """
-    from .verify.compare import compare_images
-
     gpu, interp = backend("gpu"), backend("interp")
     renderer = getattr(gpu, "renderer", "unknown")
     exact = "llvmpipe" in renderer.lower()
+    threshold, reason = threshold_and_reason(threshold)
     results = []
     for tech, passes in select(effect, options.technique, options.pass_name):
         frame = build(effect, options, tech, passes)
         probe = replace(frame, clear_color=PROBE_CLEAR)
         images = {b.name: (b.render(frame), b.render(probe)) for b in (gpu, interp)}
-        clear = _bytes(options.clear_color)
-        cov = {name: _coverage(img, img_probe, clear) for name, (img, img_probe) in images.items()}
-        comparison = compare_images(images["gpu"][0], images["interp"][0],
-                                    threshold=DEFAULT_THRESHOLD if threshold is None else threshold,
+        cov = {name: coverage_from_two_clears(img, img_probe, options.clear_color, PROBE_CLEAR)
+               for name, (img, img_probe) in images.items()}
+        comparison = compare_images(images["gpu"][0], images["interp"][0], threshold=threshold,
                                     coverage_gpu=cov["gpu"], coverage_interp=cov["interp"],
-                                    exact_coverage=exact,
-                                    threshold_reason=THRESHOLD_REASON if threshold is None else
-                                    "set with --threshold")
+                                    exact_coverage=exact, threshold_reason=reason)
         meta = {"effect": str(effect.path), "technique": technique_label(effect, tech),
                 "passes": [pass_label(tech, p) for p in passes], "renderer": renderer,
                 "rasterizer_model": RASTERIZER_MODEL, "pixel_center": options.pixel_center,

@@ -150,10 +150,9 @@ def cmd_compare(args: argparse.Namespace, diag: Diagnostics) -> int:
         background = tuple(float(c) / 255 for c in a[0, 0])  # the corner both images agree on
     else:
         background = None
-    given = args.threshold is not None
-    comparison = compare_images(a, b, threshold=args.threshold if given else api.DEFAULT_THRESHOLD,
-                                background=background, exact_coverage=False,
-                                threshold_reason="set with --threshold" if given else api.THRESHOLD_REASON)
+    threshold, reason = api.threshold_and_reason(args.threshold)
+    comparison = compare_images(a, b, threshold=threshold, background=background, exact_coverage=False,
+                                threshold_reason=reason)
     meta = {"a": args.a, "b": args.b, "renderer": "images given by the user",
             "labels": [Path(args.a).name, Path(args.b).name]}
     if args.report:
@@ -210,6 +209,8 @@ def cmd_demo(args: argparse.Namespace, diag: Diagnostics) -> int:
 
 
 def parser() -> argparse.ArgumentParser:
+    from .conform.run import BATCH_SIZE
+
     top = argparse.ArgumentParser(prog="ffpipe", description=(
         "Direct3D 9 effects and fixed-function texture stages, compiled to GLSL and checked against a "
         "NumPy reference renderer."))
@@ -269,7 +270,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--only", metavar="TEXT", help="only cases whose op or name contains TEXT (e.g. LERP)")
     p.add_argument("--json", action="store_true", help="print one JSON object (no progress bar)")
     p.add_argument("-o", "--output", default="out/conform", help="where failing cases are written as .fx")
-    p.add_argument("--batch", type=int, default=96, help="cases drawn by one merged program")
+    p.add_argument("--batch", type=int, default=BATCH_SIZE, help="cases drawn by one merged program")
     p.set_defaults(run=cmd_conform)
     return top
 

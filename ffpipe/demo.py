@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -45,23 +46,16 @@ def contact_sheet(panels: list[tuple[np.ndarray, str]], title: str, panel: int =
         img = img.resize((round(img.width * scale), round(img.height * scale)), Image.Resampling.LANCZOS)
         x = pad + i * (panel + pad)
         sheet.paste(img, (x + (panel - img.width) // 2, title_h + (panel - img.height) // 2))
-        _wrap_text(draw, (x, title_h + panel + 6), caption, font, panel)
+        _draw_caption(draw, (x, title_h + panel + 6), caption, font, panel)
     return np.asarray(sheet.convert("RGBA"))
 
 
-def _wrap_text(draw: ImageDraw.ImageDraw, origin: tuple[int, int], text: str,
-               font: ImageFont.FreeTypeFont | ImageFont.ImageFont, width: int) -> None:
-    lines, line = [], ""
-    for word in text.split():
-        trial = f"{line} {word}".strip()
-        if draw.textlength(trial, font=font) > width and line:
-            lines.append(line)
-            line = word
-        else:
-            line = trial
-    lines.append(line)
+def _draw_caption(draw: ImageDraw.ImageDraw, origin: tuple[int, int], text: str,
+                  font: ImageFont.FreeTypeFont | ImageFont.ImageFont, width: int) -> None:
+    from .verify.report import wrap_lines
+
     x, y = origin
-    for i, text_line in enumerate(lines):
+    for i, text_line in enumerate(wrap_lines(draw, text, font, width)):
         draw.text((x, y + i * 18), text_line, fill=(210, 210, 210), font=font)
 
 
@@ -70,14 +64,14 @@ def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] 
     """Write lookup.png, the three figures, sheet.png and (with the GPU back end) verify/; return paths."""
     from .load import load
     from .scene.textures import bake_texture
-    from .verify.report import summary_text, write_report
+    from .verify.report import REPORT_FILES, summary_text, write_report
 
     effect = load(effects_dir() / "velvet.fx", diagnostics=diagnostics)
     lookup = lookup_figure(bake_texture(effect.textures[LOOKUP_TEXTURE]).levels[0])
     options = api.RenderOptions(mesh=mesh, size=size, clear_color=(0.09, 0.09, 0.11, 1.0))
     figures = []
     for file, technique, caption in FIGURES:
-        image = api.render(effect, api.RenderOptions(**{**vars(options), "technique": technique}), backend_name)
+        image = api.render(effect, replace(options, technique=technique), backend_name)
         figures.append((file, image, caption))
 
     written = [save_png(lookup, out_dir / "lookup.png")]
@@ -87,10 +81,9 @@ def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] 
     written.append(save_png(contact_sheet(panels, title), out_dir / "sheet.png"))
 
     if backend_name == "gpu":
-        result = api.verify(effect, api.RenderOptions(**{**vars(options), "technique": "SteelVelvet"}))[0]
+        result = api.verify(effect, replace(options, technique="SteelVelvet"))[0]
         report_dir = out_dir / "verify"
         write_report(report_dir, result.comparison, result.gpu, result.interp, result.meta)
         print(summary_text(result.comparison, result.meta))
-        written += [report_dir / name for name in
-                    ("gpu.png", "interp.png", "error_mask.png", "compare.png", "report.json")]
+        written += [report_dir / name for name in REPORT_FILES]
     return written

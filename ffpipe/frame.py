@@ -22,6 +22,11 @@ class Geometry:
     attributes: dict[str, np.ndarray]
     indices: np.ndarray
 
+    @property
+    def vertex_count(self) -> int:
+        """V, the rows of every attribute (0 without attributes)."""
+        return next(iter(self.attributes.values())).shape[0] if self.attributes else 0
+
 
 @dataclass
 class TextureImage:

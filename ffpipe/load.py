@@ -23,19 +23,21 @@ def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bo
     return lower_effect(effect, diag)
 
 
-def load_text(text: str, path: str = "<string>", *, diagnostics: Diagnostics | None = None) -> Effect:
+def load_text(text: str, path: str = "<string>", *, diagnostics: Diagnostics | None = None,
+              strict: bool = False) -> Effect:
     """Like `load`, for .fx text held in memory (`path` names it in messages)."""
-    diag = diagnostics if diagnostics is not None else Diagnostics()
+    diag = diagnostics if diagnostics is not None else Diagnostics(strict=strict)
     return lower_effect(front.parse_text(text, path, diag), diag)
 
 
 def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:
-    """Lower every pass's fixed-function state into IR and validate the programs."""
+    """Lower every pass's fixed-function state into IR and validate every program: texture shaders, and each
+    pass (its programs and their link)."""
+    for texture in effect.textures.values():
+        if texture.function is not None:
+            validate.validate_program(texture.function)
     for technique in effect.techniques:
         for pass_ in technique.passes:
             ffp.lower_pass(effect, pass_, diag)
-            for program in (pass_.vertex, pass_.fragment):
-                if program is not None:
-                    validate.validate_program(program)
-            validate.validate_pass(pass_)
+            validate.validate_pass(pass_)  # validates the vertex and fragment programs first
     return effect

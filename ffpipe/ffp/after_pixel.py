@@ -15,9 +15,9 @@ from ..ir.module import ParamRef
 from ..ir.nodes import TRUE, Assign, Comment, Discard, Expr, Program, Var
 from ..ir.types import FLOAT, FLOAT4, Type
 from . import build as b
-from .fragment_builder import FragmentBuilder, UniformValue
+from .program_builder import ProgramBuilder, UniformValue
 from .read import PassStates
-from .states import ENUMS
+from .states import ENUMS, enum_name
 
 CMP = ENUMS["CMP"]
 # Discard when the alpha test fails: the comparison that is true exactly when `a FUNC ref` is false.
@@ -28,7 +28,7 @@ MARKER = "ffp after the pixel shader: fog and alpha test"
 _PROFILE = re.compile(r"compile\s+([A-Za-z0-9_]+)", re.IGNORECASE)
 
 
-def emit_fog(states: PassStates, f: FragmentBuilder, vertex_outputs: dict[str, Type],
+def emit_fog(states: PassStates, f: ProgramBuilder, vertex_outputs: dict[str, Type],
              color: Callable[[], Var]) -> None:
     """rgb = lerp(FogColor, rgb, fog factor) on the float4 `color()`, with the factor from FOG0."""
     span = states.span("FogEnable")
@@ -47,13 +47,13 @@ def emit_fog(states: PassStates, f: FragmentBuilder, vertex_outputs: dict[str, T
     f.emit(Assign(target, rgb, (0, 1, 2), span=span))
 
 
-def emit_alpha_test(states: PassStates, f: FragmentBuilder, alpha: Callable[[], Expr]) -> None:
+def emit_alpha_test(states: PassStates, f: ProgramBuilder, alpha: Callable[[], Expr]) -> None:
     """Discard where round(sat(alpha) * 255) AlphaFunc AlphaRef fails (the comparison D3D9 makes on the
     8-bit value)."""
     func = states.integer("AlphaFunc")
     span = states.first_span([("AlphaFunc", None), ("AlphaRef", None), ("AlphaTestEnable", None)])
-    name = next((k for k, v in CMP.items() if v == func), str(func))
-    f.emit(Comment(f"AlphaTestEnable: keep the pixel where round(alpha * 255) {name} AlphaRef", span))
+    f.emit(Comment(f"AlphaTestEnable: keep the pixel where round(alpha * 255) {enum_name('CMP', func)} AlphaRef",
+                   span))
     if func == CMP["ALWAYS"]:
         return
     if func == CMP["NEVER"]:
@@ -62,9 +62,8 @@ def emit_alpha_test(states: PassStates, f: FragmentBuilder, alpha: Callable[[], 
     if func not in _FAIL:
         raise EffectError(f"AlphaFunc = {func} is not a comparison", states.span("AlphaFunc"))
     ref_value = states.raw("AlphaRef")
-    value: UniformValue = ref_value if isinstance(ref_value, ParamRef) \
-        else (float(states.integer("AlphaRef") & 0xFF),)
-    ref = b.ref(f.uniform("ffp_alpharef", FLOAT, value))
+    value = ref_value if isinstance(ref_value, ParamRef) else float(states.integer("AlphaRef") & 0xFF)
+    ref = b.ref(f.scalar_uniform("ffp_alpharef", value))
     a8 = b.call("floor", b.add(b.mul(b.sat(alpha()), 255.0), 0.5))
     f.emit(Discard(b.binary(_FAIL[func], a8, ref), span=span))
 
@@ -96,7 +95,7 @@ def extend_pixel_shader(states: PassStates, program: Program, constants: dict[st
     out = program.output("COLOR0")
     if not (fog or test) or out is None or out.type != FLOAT4:
         return program
-    f = FragmentBuilder.extending(program, constants)
+    f = ProgramBuilder.extending(program, constants)
     f.emit(Comment(MARKER, states.first_span([("FogEnable", None), ("AlphaTestEnable", None)])))
     if fog:
         emit_fog(states, f, vertex_outputs, lambda: out)

@@ -13,12 +13,10 @@ from ..ir.nodes import (
     Convert,
     Expr,
     Ref,
-    Select,
     Swizzle,
-    Unary,
     Var,
 )
-from ..ir.types import BOOL, FLOAT, Type, vec
+from ..ir.types import FLOAT, Type, vec
 
 Operand = Expr | float
 
@@ -128,18 +126,3 @@ def float2(*parts: Operand) -> Construct:
 
 def convert(x: Expr, type_: Type) -> Expr:
     return x if x.type == type_ else Convert(x, type_)
-
-
-def select(cond: Expr, if_true: Expr, if_false: Expr) -> Select:
-    return Select(cond, if_true, if_false)
-
-
-def not_(x: Expr) -> Expr:
-    return Unary("!", x, BOOL if x.type.shape == () else x.type)
-
-
-def is_simple(x: Expr) -> bool:
-    """A value cheap enough to repeat in a formula (a literal, a variable, a swizzle of one)."""
-    while isinstance(x, Swizzle):
-        x = x.base
-    return isinstance(x, (Const, Ref))

@@ -15,7 +15,7 @@ from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
 from .stages import lower_fragment
 from .states import MAX_STAGES
-from .texcoord import CoordSet, coord_set, matrix_is_identity, transform_count, ttff_span
+from .texcoord import CoordSet, coord_set, has_matrix, matrix_is_identity, transform_count, ttff_span
 from .vertex import build_fixed_vertex
 
 FFP_FRAGMENT = "ffp_fragment"
@@ -56,7 +56,7 @@ def _warn_vertex_shader_states(states: PassStates, stages: list[Stage]) -> None:
                                     "fixed-function vertex stage does; with a vertex shader ffpipe reads "
                                     f"TEXCOORD{st.coord_index}", states.span("TexCoordIndex", st.index))
         count = transform_count(states, st.coords)
-        if 2 <= count <= 4 and not matrix_is_identity(states, st.index):
+        if has_matrix(count) and not matrix_is_identity(states, st.index):
             states.diagnostics.warn(
                 f"TextureTransform[{st.index}] is ignored under a vertex shader (as in D3D9, only the "
                 "fixed-function vertex stage applies it); TextureTransformFlags COUNT"
@@ -99,9 +99,8 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics) -> None:
     if shader is None:
         fragment = lower_fragment(states, stages, constants, coord_semantic, outputs, FFP_FRAGMENT)
         for var in fragment.samplers:
-            n = int(var.name[len(STAGE_SAMPLER.format("")):])
-            st = textures[n]
-            samplers[var.name] = resolver.stage_binding(n)[0] if st.texture else None
+            st = textures[int(var.name[len(STAGE_SAMPLER.format("")):])]
+            samplers[var.name] = resolver.binding(st) if st.texture else None
     else:
         fragment = extend_pixel_shader(states, shader, constants, outputs)
         samplers.update(resolver.program_bindings(fragment))

@@ -23,6 +23,11 @@ def d3dcolor_to_rgba(value: int) -> tuple[float, float, float, float]:
     return (r / 255.0, g / 255.0, b / 255.0, a / 255.0)
 
 
+def pad_rgba(values: tuple) -> tuple[float, float, float, float]:
+    """Up to four colour components as RGBA floats, the missing ones from (0, 0, 0, 1)."""
+    return tuple(float(v) for v in (tuple(values) + (0.0, 0.0, 0.0, 1.0))[:4])  # type: ignore[return-value]
+
+
 class PassStates:
     """The states of one pass: `get` gives the assignment or None; the typed readers, the value or default."""
 
@@ -112,8 +117,7 @@ class PassStates:
         if isinstance(value, float):
             return (value,) * 4
         if isinstance(value, tuple) and 1 <= len(value) <= 4:
-            padded = tuple(float(v) for v in value) + (0.0, 0.0, 0.0, 1.0)[len(value):]
-            return tuple(min(1.0, max(0.0, v)) for v in padded)
+            return tuple(min(1.0, max(0.0, v)) for v in pad_rgba(value))
         raise EffectError(f"{self._label(name, index)} expects a colour, not {value!r}",
                           self.span(name, index))
 

@@ -3,19 +3,19 @@
 from __future__ import annotations
 
 from ..ir.module import ParamRef, RenderState
-from .read import PassStates
+from .read import PassStates, pad_rgba
+from .states import ENUMS
 
 
 def lower_render_state(states: PassStates) -> RenderState:
     """Defaults come from states.py; a state naming a parameter reads the parameter's initializer."""
     z_enable = states.integer("ZEnable")
-    if z_enable == 2:
+    if z_enable == ENUMS["ZB"]["USEW"]:
         states.diagnostics.warn("ZEnable = USEW: ffpipe uses a z-buffer (w-buffering is not emulated)",
                                 states.span("ZEnable"))
     blend_factor = states.color_or_ref("BlendFactor")
     if isinstance(blend_factor, ParamRef):
-        blend_factor = states.parameter_value(blend_factor, "BlendFactor")
-        blend_factor = tuple(float(v) for v in (tuple(blend_factor) + (0.0, 0.0, 0.0, 1.0))[:4])
+        blend_factor = pad_rgba(states.parameter_value(blend_factor, "BlendFactor"))
     return RenderState(
         cull_mode=states.integer("CullMode"),
         z_enable=z_enable != 0,

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from ..diagnostics import EffectError, Span, suggest
 from ..ir.module import ParamRef, SamplerBinding, SamplerDecl, SamplerState, StateValue, TextureDecl
 from ..ir.nodes import Program
-from .read import PassStates, d3dcolor_to_rgba
+from .read import PassStates, d3dcolor_to_rgba, pad_rgba
 from .states import FILTER_FALLBACK, MAX_SAMPLERS, SAMPLER_STATE, STATES, enum_name, lookup_state
 
 # Sampler state name -> SamplerState field.
@@ -117,7 +117,7 @@ class SamplerResolver:
             if name == "BorderColor":
                 if isinstance(value, int):
                     value = d3dcolor_to_rgba(value)
-                value = tuple(float(v) for v in (tuple(value) + (0.0, 0.0, 0.0, 1.0))[:4])
+                value = pad_rgba(value)
             elif name == "MipMapLodBias":
                 value = float(value)
             elif name in ("MinFilter", "MagFilter"):
@@ -137,9 +137,9 @@ class SamplerResolver:
                                          sv.span)
         return used
 
-    def stage_binding(self, n: int) -> tuple[SamplerBinding, StageTexture]:
-        st = self.stage(n)
-        return SamplerBinding(st.texture, self.sampler_state(st.states), st.span), st
+    def binding(self, st: StageTexture) -> SamplerBinding:
+        """The typed binding of a sampler index as `stage` read it."""
+        return SamplerBinding(st.texture, self.sampler_state(st.states), st.span)
 
     def program_bindings(self, program: Program) -> dict[str, SamplerBinding]:
         """Bind a compiled program's sampler variables by name; pass-level states of the index a
@@ -153,8 +153,7 @@ class SamplerResolver:
         for var in program.samplers:
             decl = self.effect.samplers.get(var.name)
             if var.name in index_of:
-                st = self.stage(index_of[var.name])
-                out[var.name] = SamplerBinding(st.texture, self.sampler_state(st.states), st.span)
+                out[var.name] = self.binding(self.stage(index_of[var.name]))
                 continue
             if decl is None:
                 self.states.diagnostics.warn(

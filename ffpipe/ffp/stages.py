@@ -18,7 +18,7 @@ from . import build as b
 from . import ops
 from .after_pixel import emit_alpha_test, emit_fog
 from .chain import TA, Stage
-from .fragment_builder import FragmentBuilder, UniformValue
+from .program_builder import ProgramBuilder, UniformValue
 from .read import PassStates
 from .samplers import STAGE_SAMPLER
 from .states import TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
@@ -46,9 +46,9 @@ def as_color4(x: Expr) -> Expr:
 
 
 class StageLowering:
-    """Emits the chain of `stages` into a FragmentBuilder (spec.md sections 3.1 to 3.5)."""
+    """Emits the chain of `stages` into a ProgramBuilder (spec.md sections 3.1 to 3.5)."""
 
-    def __init__(self, states: PassStates, stages: list[Stage], builder: FragmentBuilder,
+    def __init__(self, states: PassStates, stages: list[Stage], builder: ProgramBuilder,
                  coord_semantic: Callable[[Stage], str], vertex_outputs: dict[str, Type]):
         self.states = states
         self.warn = states.diagnostics.warn
@@ -217,8 +217,7 @@ class StageLowering:
             matrix: Expr = b.ref(self.f.uniform(f"ffp_bumpenvmat{n}", mat(2, 2), tuple(entries)))  # type: ignore[arg-type]
         else:
             # A parameter can stand for one entry only: give each entry its own uniform.
-            parts = [b.ref(self.f.uniform(f"ffp_bumpenvmat{n}_{ij}", FLOAT,
-                                          e if isinstance(e, ParamRef) else (e,)))
+            parts = [b.ref(self.f.scalar_uniform(f"ffp_bumpenvmat{n}_{ij}", e))
                      for ij, e in zip(("00", "01", "10", "11"), entries, strict=True)]
             matrix = b.construct(mat(2, 2), *parts)
         if st.color.op != ops.BUMPENVMAPLUMINANCE:
@@ -229,10 +228,8 @@ class StageLowering:
             lum = b.ref(self.f.uniform(f"ffp_bumpenvl{n}", vec(2), (scale, offset)))
             scale_e, offset_e = b.swz(lum, "x"), b.swz(lum, "y")
         else:
-            scale_e = b.ref(self.f.uniform(f"ffp_bumpenvl{n}_scale", FLOAT,
-                                           scale if isinstance(scale, ParamRef) else (scale,)))
-            offset_e = b.ref(self.f.uniform(f"ffp_bumpenvl{n}_offset", FLOAT,
-                                            offset if isinstance(offset, ParamRef) else (offset,)))
+            scale_e = b.ref(self.f.scalar_uniform(f"ffp_bumpenvl{n}_scale", scale))
+            offset_e = b.ref(self.f.scalar_uniform(f"ffp_bumpenvl{n}_offset", offset))
         return matrix, (scale_e, offset_e)
 
     # -- the chain -------------------------------------------------------------------------------------------
@@ -329,7 +326,7 @@ class StageLowering:
 def lower_fragment(states: PassStates, stages: list[Stage], constants: dict[str, UniformValue],
                    coord_semantic: Callable[[Stage], str], vertex_outputs: dict[str, Type],
                    name: str = "ffp_fragment") -> Program:
-    builder = FragmentBuilder(name, constants)
+    builder = ProgramBuilder(name, constants)
     lowering = StageLowering(states, stages, builder, coord_semantic, vertex_outputs)
     lowering.run()
     lowering.finish()

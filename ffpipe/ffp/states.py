@@ -267,13 +267,3 @@ def enum_name(enum: str, value: int) -> str:
         if number == value:
             return name
     return str(value)
-
-
-def arg_name(value: int) -> str:
-    """A texture argument as written in an effect: 'TEXTURE | ALPHAREPLICATE'."""
-    parts = [enum_name("TA", value & TA_SOURCE_MASK)]
-    if value & TA_COMPLEMENT:
-        parts.append("COMPLEMENT")
-    if value & TA_ALPHAREPLICATE:
-        parts.append("ALPHAREPLICATE")
-    return " | ".join(parts)

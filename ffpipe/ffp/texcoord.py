@@ -63,9 +63,10 @@ def transform_count(states: PassStates, cs: CoordSet) -> int:
     return count
 
 
-def has_matrix(states: PassStates, cs: CoordSet) -> bool:
-    """Whether the fixed-function vertex stage multiplies this coordinate by TextureTransform[n]."""
-    return 2 <= transform_count(states, cs) <= 4
+def has_matrix(count: int) -> bool:
+    """Whether a transform count (`transform_count`) multiplies the coordinate by TextureTransform[n]
+    (COUNT2..COUNT4; COUNT1 and DISABLE apply no matrix)."""
+    return 2 <= count <= 4
 
 
 def texture_matrix(states: PassStates, index: int) -> tuple[float, ...] | ParamRef:

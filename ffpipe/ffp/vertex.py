@@ -13,53 +13,21 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from ..diagnostics import EffectError
-from ..ir.module import ParamRef
-from ..ir.nodes import INPUT, OUTPUT, UNIFORM, VERTEX, Assign, Comment, Expr, Program, Var
-from ..ir.types import FLOAT, FLOAT2, FLOAT3, FLOAT4, FLOAT4X4, Type, mat, vec
+from ..ir.nodes import VERTEX, Assign, Comment, Expr, Program, Var
+from ..ir.types import FLOAT, FLOAT2, FLOAT3, FLOAT4, FLOAT4X4, mat, vec
 from . import build as b
 from .chain import Stage
+from .program_builder import ProgramBuilder, UniformValue
 from .read import PassStates
-from .states import ENUMS
+from .states import ENUMS, enum_name
 from .texcoord import CoordSet, has_matrix, pad_coord, texture_matrix, transform_count, ttff_span
 
 TCI = ENUMS["TSS_TCI"]
 FOG = ENUMS["FOG"]
 
-UniformValue = tuple[float, ...] | ParamRef
-
 # Matrix uniforms of the fixed-function vertex stage: name -> semantic the binder fills them by.
 MATRICES = {"ffp_worldviewproj": "WORLDVIEWPROJECTION", "ffp_worldview": "WORLDVIEW",
             "ffp_worldviewit": "WORLDVIEWINVERSETRANSPOSE"}
-
-
-class VertexBuilder:
-    def __init__(self, constants: dict[str, UniformValue]):
-        self.program = Program(VERTEX, "ffp_vertex")
-        self.constants = constants
-        self._vars: dict[tuple[str, str], Var] = {}
-
-    def _get(self, kind: str, name: str, type_: Type, semantic: str | None, bucket: list[Var]) -> Var:
-        key = (kind, semantic if kind != UNIFORM else name)
-        if key not in self._vars:
-            self._vars[key] = Var(name, type_, kind, semantic)
-            bucket.append(self._vars[key])
-        return self._vars[key]
-
-    def input(self, semantic: str, type_: Type) -> Var:
-        return self._get(INPUT, f"in_{semantic.lower()}", type_, semantic, self.program.inputs)
-
-    def output(self, semantic: str, type_: Type) -> Var:
-        return self._get(OUTPUT, f"out_{semantic.lower()}", type_, semantic, self.program.outputs)
-
-    def matrix(self, name: str) -> Var:
-        return self._get(UNIFORM, name, FLOAT4X4, MATRICES[name], self.program.uniforms)
-
-    def uniform(self, name: str, type_: Type, value: UniformValue) -> Var:
-        self.constants[name] = value
-        return self._get(UNIFORM, name, type_, None, self.program.uniforms)
-
-    def emit(self, stmt) -> None:
-        self.program.body.append(stmt)
 
 
 class FixedVertex:
@@ -67,25 +35,26 @@ class FixedVertex:
 
     def __init__(self, states: PassStates, constants: dict[str, UniformValue]):
         self.states = states
-        self.v = VertexBuilder(constants)
+        self.v = ProgramBuilder("ffp_vertex", constants, VERTEX, input_prefix="in_")
         self.pos = b.ref(self.v.input("POSITION0", FLOAT4))
         self._eye_pos: Expr | None = None
         self._eye_normal: Expr | None = None
 
+    def matrix(self, name: str) -> Var:
+        return self.v.bound_uniform(name, FLOAT4X4, MATRICES[name])
+
     def eye_position(self) -> Expr:
         if self._eye_pos is None:
-            var = Var("eye_pos", FLOAT3, "local")
-            self.v.program.locals.append(var)
-            self.v.emit(Assign(var, b.swz(b.matmul(self.pos, b.ref(self.v.matrix("ffp_worldview"))), "xyz")))
+            var = self.v.local("eye_pos", FLOAT3)
+            self.v.emit(Assign(var, b.swz(b.matmul(self.pos, b.ref(self.matrix("ffp_worldview"))), "xyz")))
             self._eye_pos = b.ref(var)
         return self._eye_pos
 
     def eye_normal(self) -> Expr:
         if self._eye_normal is None:
-            var = Var("eye_normal", FLOAT3, "local")
-            self.v.program.locals.append(var)
+            var = self.v.local("eye_normal", FLOAT3)
             n = b.ref(self.v.input("NORMAL0", FLOAT3))
-            m3 = b.convert(b.ref(self.v.matrix("ffp_worldviewit")), mat(3, 3))
+            m3 = b.convert(b.ref(self.matrix("ffp_worldviewit")), mat(3, 3))
             value: Expr = b.matmul(n, m3)
             if self.states.boolean("NormalizeNormals"):
                 value = b.call("normalize", value)
@@ -113,8 +82,7 @@ class FixedVertex:
             "(the eye looks down +z, y up; texture v grows downward)", span)
         self.v.emit(Comment("SPHEREMAP: m = 2 |r - (0, 0, 1)|, u = r.x / m + 0.5, v = 0.5 - r.y / m "
                             "(eye space y up, texture v down)", span))
-        rv = Var(f"sphere_r{st.index}", FLOAT3, "local")
-        self.v.program.locals.append(rv)
+        rv = self.v.local(f"sphere_r{st.index}", FLOAT3)
         self.v.emit(Assign(rv, r))
         m = b.mul(2.0, b.call("length", b.sub(b.ref(rv), b.const(0.0, 0.0, 1.0)), type_=FLOAT))
         u = b.add(b.div(b.swz(b.ref(rv), "x"), m), 0.5)
@@ -135,8 +103,7 @@ class FixedVertex:
         d = b.call("length", p, type_=FLOAT) if st.boolean("RangeFogEnable") else b.swz(p, "z")
 
         def param(name: str, uniform: str) -> Expr:
-            value = st.number_or_ref(name)
-            return b.ref(self.v.uniform(uniform, FLOAT, value if isinstance(value, ParamRef) else (value,)))
+            return b.ref(self.v.scalar_uniform(uniform, st.number_or_ref(name)))
 
         if mode == FOG["LINEAR"]:
             start, end = param("FogStart", "ffp_fogstart"), param("FogEnd", "ffp_fogend")
@@ -146,15 +113,15 @@ class FixedVertex:
             if mode == FOG["EXP2"]:
                 x = b.mul(x, x)
             factor = b.call("exp", b.binary("-", 0.0, x))
-        self.v.emit(Comment(f"fog factor ({'table' if table else 'vertex'} mode "
-                            f"{next(k for k, v in FOG.items() if v == mode)})", span))
+        self.v.emit(Comment(f"fog factor ({'table' if table else 'vertex'} mode {enum_name('FOG', mode)})",
+                            span))
         self.v.emit(Assign(self.v.output("FOG0", FLOAT), factor, span=span))
 
     def build(self, coords: list[CoordSet], specular: bool) -> Program:
         st = self.states
         self.v.emit(Comment("fixed-function vertex stage: POSITION0 * World * View * Projection"))
         self.v.emit(Assign(self.v.output("POSITION0", FLOAT4),
-                           b.matmul(self.pos, b.ref(self.v.matrix("ffp_worldviewproj")))))
+                           b.matmul(self.pos, b.ref(self.matrix("ffp_worldviewproj")))))
         colours = ("COLOR0", "COLOR1") if specular else ("COLOR0",)
         self.v.emit(Comment(f"no lighting: the vertex colours pass through ({', '.join(colours)})"))
         for semantic in colours:
@@ -163,7 +130,7 @@ class FixedVertex:
             self.texcoord(cs)
         if st.boolean("FogEnable"):
             self.fog()
-        return self.v.program
+        return self.v.finish()
 
     def texcoord(self, cs: CoordSet) -> None:
         """TEXCOORDn for coordinate set n: passed through or generated, then times TextureTransform[n]."""
@@ -171,15 +138,14 @@ class FixedVertex:
         n = cs.index
         span = st.span("TexCoordIndex", n)
         if cs.texgen:
-            name = next((k for k, v in TCI.items() if v == cs.texgen), None)
-            if name is None:
+            if cs.texgen not in TCI.values():
                 raise EffectError(f"TexCoordIndex[{n}] has unknown generation flags {cs.texgen:#x}", span)
-            self.v.emit(Comment(f"stage {n}: TexCoordIndex = {name}", span))
+            self.v.emit(Comment(f"stage {n}: TexCoordIndex = {enum_name('TSS_TCI', cs.texgen)}", span))
             coord, width = self.texgen(cs), 4
         else:
             coord, width = b.ref(self.v.input(f"TEXCOORD{cs.coord_index}", FLOAT2)), 2
-        if has_matrix(st, cs):
-            count = transform_count(st, cs)
+        count = transform_count(st, cs)
+        if has_matrix(count):
             tspan = ttff_span(st, n)
             m = self.v.uniform(f"ffp_textransform{n}", FLOAT4X4, texture_matrix(st, n))
             self.v.emit(Comment(f"stage {n}: TextureTransformFlags COUNT{count}: coordinate (padded with 1) "

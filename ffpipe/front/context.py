@@ -27,15 +27,16 @@ class GlobalEnv:
     others: set[str] = field(default_factory=set)  # declared names that are not values (string parameters)
 
     def resolve_type(self, name: str, span: Span, allow_void: bool = False) -> HType | None:
+        """The type `name` spells (a struct or a built-in), or None for `void` where `allow_void`."""
         if name == "void":
             if allow_void:
                 return None
             raise EffectError("'void' is not a type for a value", span)
         if name in self.structs:
             return self.structs[name]
-        if name in ("matrix",):
+        if name == "matrix":
             return Type("float", (4, 4))
-        if name in ("vector",):
+        if name == "vector":
             return Type("float", (4,))
         t = parse_type_name(name)
         if t is None:

@@ -8,9 +8,10 @@ Convert (or folds it into a Const) so that back ends never guess.
 from __future__ import annotations
 
 import math
+import operator
 
 from ..diagnostics import Diagnostics, EffectError, Span
-from ..ir.nodes import Binary, Const, Convert, Expr, Index, Unary
+from ..ir.nodes import Binary, Const, Convert, Expr, Index, Unary, reshape_allowed
 from ..ir.types import BOOL, Type
 
 ARITHMETIC = ("+", "-", "*", "/")
@@ -73,10 +74,7 @@ def coerce(expr: Expr, to: Type, span: Span, diagnostics: Diagnostics, what: str
         raise EffectError(f"cannot use {_describe(src)} as {_describe(to)} ({what})", span)
     if src.shape == to.shape or src.shape == ():
         return convert(expr, to)
-    if src.is_vector and (to.is_vector or to.shape == ()) and src.size > to.size:
-        diagnostics.warn(f"implicit truncation of {src} to {to} ({what})", span)
-        return convert(expr, to)
-    if src.is_matrix and to.is_matrix and src.rows >= to.rows and src.cols >= to.cols:
+    if reshape_allowed(src, to):  # what is left is a truncation (the front end makes no 1-vectors)
         diagnostics.warn(f"implicit truncation of {src} to {to} ({what})", span)
         return convert(expr, to)
     raise EffectError(f"cannot convert {src} to {to} ({what})", span)
@@ -87,13 +85,7 @@ def cast(expr: Expr, to: Type, span: Span) -> Expr:
     src = expr.type
     if src.is_sampler or to.is_sampler:
         raise EffectError(f"cannot cast {_describe(src)} to {_describe(to)}", span)
-    ok = (
-        src.shape == to.shape
-        or src.shape == ()
-        or (src.is_vector and (to.is_vector or to.shape == ()) and src.size >= to.size)
-        or (src.is_matrix and to.is_matrix and src.rows >= to.rows and src.cols >= to.cols)
-    )
-    if not ok:
+    if not reshape_allowed(src, to):
         raise EffectError(f"cannot cast {src} to {to}", span)
     return convert(expr, to)
 
@@ -147,40 +139,35 @@ def binary(op: str, left: Expr, right: Expr, span: Span, diagnostics: Diagnostic
     return Binary(op, left, right, result)
 
 
+# How a constant operand pair folds, per component (division is special: see _fold_binary).
+_FOLD = {
+    "+": operator.add,
+    "-": operator.sub,
+    "*": operator.mul,
+    "<": operator.lt,
+    "<=": operator.le,
+    ">": operator.gt,
+    ">=": operator.ge,
+    "==": operator.eq,
+    "!=": operator.ne,
+    "&&": lambda x, y: bool(x) and bool(y),
+    "||": lambda x, y: bool(x) or bool(y),
+}
+
+
 def _fold_binary(op: str, left: Const, right: Const, result: Type) -> Const | None:
+    """The constant `left op right`, or None for a division by zero (left for the GPU to do)."""
     n = result.size
     a = left.value * n if len(left.value) == 1 else left.value
     b = right.value * n if len(right.value) == 1 else right.value
-    out = []
-    for x, y in zip(a, b, strict=True):
-        if op == "+":
-            v = x + y
-        elif op == "-":
-            v = x - y
-        elif op == "*":
-            v = x * y
-        elif op == "/":
-            if y == 0:
-                return None
-            v = float(math.trunc(x / y)) if result.base == "int" else x / y
-        elif op == "<":
-            v = float(x < y)
-        elif op == "<=":
-            v = float(x <= y)
-        elif op == ">":
-            v = float(x > y)
-        elif op == ">=":
-            v = float(x >= y)
-        elif op == "==":
-            v = float(x == y)
-        elif op == "!=":
-            v = float(x != y)
-        elif op == "&&":
-            v = float(bool(x) and bool(y))
-        else:
-            v = float(bool(x) or bool(y))
-        out.append(v)
-    return Const(result, tuple(out))
+    if op == "/":
+        if any(y == 0 for y in b):
+            return None
+        if result.base == "int":
+            return Const(result, tuple(float(math.trunc(x / y)) for x, y in zip(a, b, strict=True)))
+        return Const(result, tuple(x / y for x, y in zip(a, b, strict=True)))
+    fold = _FOLD[op]
+    return Const(result, tuple(float(fold(x, y)) for x, y in zip(a, b, strict=True)))
 
 
 def unary(op: str, operand: Expr, span: Span) -> Expr:

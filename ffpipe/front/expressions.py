@@ -25,15 +25,14 @@ class ExpressionLowerer(LowererBase, ABC):
     def constant(self, node: ast.Expr, t: Type | None, what: str) -> Const:
         """Evaluate an initializer: numbers, `{...}` lists, constructors, simple arithmetic."""
         if isinstance(node, ast.InitList):
-            items = [self.constant(i, None, what) for i in node.items]
-            values = tuple(v for c in items for v in c.value)
-            base = t.base if t is not None else "float"
-            const = Const(Type(base, (len(values),)) if len(values) > 1 else Type(base), values)
-            if t is not None and const.type.size != t.size and len(values) != 1:
+            values = tuple(v for item in node.items for v in self.constant(item, None, what).value)
+            if t is None:
+                return Const(Type("float", (len(values),)) if len(values) > 1 else FLOAT, values)
+            if len(values) == 1:
+                values *= t.size  # one value fills the type
+            elif len(values) != t.size:
                 raise EffectError(f"{what} has {len(values)} values; {t} needs {t.size}", node.span)
-            if t is not None:
-                const = Const(t, tuple(float(v) for v in (values * t.size if len(values) == 1 else values)))
-            return const
+            return Const(t, tuple(float(v) for v in values))
         value = self.value(node, Scope(), None)
         if not isinstance(value, Const):
             raise EffectError(f"{what} is not a constant", node.span)

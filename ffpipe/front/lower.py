@@ -14,7 +14,7 @@ from . import ast
 from .context import GlobalEnv, ProgramBuilder, Scope
 from .program import HlslLowerer, referenced_vars
 from .state_values import StateResolver
-from .structs import StructType
+from .structs import StructType, zero_value
 
 VERTEX_PROFILES = ("vs_1_1", "vs_2_0", "vs_2_a", "vs_2_sw", "vs_3_0")
 PIXEL_PROFILES = ("ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "ps_2_b", "ps_2_sw", "ps_3_0")
@@ -32,8 +32,10 @@ class EffectLowerer:
         self.env = GlobalEnv()
         self.defined: dict[str, Span] = {}
         self.consts = HlslLowerer(self.env, diagnostics)
+        # The resolver sees the effect's tables as they fill, so a state can name any global declared before it.
         self.resolver = StateResolver(
-            self._state_constant, set(), set(), set(), self._compile, self._inline_sampler
+            self._state_constant, self.effect.parameters, self.effect.textures, self.effect.samplers,
+            self._compile, self._inline_sampler,
         )
         self._inline_name = "sampler"
 
@@ -56,9 +58,6 @@ class EffectLowerer:
                     texture_functions.append(found)
             elif isinstance(item, ast.TechniqueDef):
                 techniques.append(item)
-        self.resolver.parameters = set(self.effect.parameters)
-        self.resolver.textures = set(self.effect.textures)
-        self.resolver.samplers = set(self.effect.samplers)
         for decl, function, span in texture_functions:
             fn = self.env.functions.get(function)
             if fn is None:
@@ -134,22 +133,18 @@ class EffectLowerer:
             return None
         if isinstance(item.init, ast.SamplerBlock):
             raise EffectError(f"sampler_state initializes a sampler, not {t}", item.init.span)
-        value = None
+        init = None
         if item.init is not None:
-            value = self.consts.constant(item.init, t, f"the initializer of '{item.name}'").value
+            init = self.consts.constant(item.init, t, f"the initializer of '{item.name}'")
         if "static" in item.storage:
-            self.env.statics[item.name] = (
-                self.consts.constant(item.init, t, f"'{item.name}'")
-                if item.init is not None
-                else self.consts.constant(ast.Number(0.0, True, "0", item.span), t, "")
-            )
+            self.env.statics[item.name] = init if init is not None else zero_value(t)
             return None
         param = Parameter(
             item.name,
             t,
             item.semantic,
             self._annotations(item.annotations),
-            tuple(float(v) for v in value) if value is not None else None,
+            tuple(float(v) for v in init.value) if init is not None else None,
             item.span,
         )
         self.effect.parameters[item.name] = param
@@ -205,13 +200,11 @@ class EffectLowerer:
 
     def _sampler_block(self, name: str, block: ast.SamplerBlock) -> SamplerDecl:
         decl = SamplerDecl(name, span=block.span)
-        # Textures must be known before resolving `Texture = <T>`: globals come first in a valid file.
-        self.resolver.textures = set(self.effect.textures)
-        allowed = [d.name for d in S._DEFS if d.scope == S.SAMPLER_STATE] + ["Texture"]
         for sa in block.states:
             d = S.lookup_state(sa.name)
             if d is None or (d.scope != S.SAMPLER_STATE and d.name != "Texture"):
                 what = "unknown sampler state" if d is None else "not a sampler state:"
+                allowed = [s.name for s in S.STATES.values() if s.scope == S.SAMPLER_STATE] + ["Texture"]
                 raise EffectError(f"{what} '{sa.name}'" + suggest(sa.name, allowed), sa.span)
             if sa.index is not None:
                 raise EffectError("a state inside sampler_state takes no index", sa.index_span or sa.span)

@@ -71,6 +71,10 @@ class _ToAst(Transformer):
     def span(self, tok: Token) -> Span:
         return self.pre.span(tok.line, tok.column, max(1, len(tok.value)))
 
+    def _nowhere(self) -> Span:
+        """The span of an empty list or block, which has no token of its own."""
+        return Span(self.pre.sources[0], 0, 0)
+
     @staticmethod
     def _drop_none(items):
         return [i for i in items if i is not None]
@@ -154,8 +158,7 @@ class _ToAst(Transformer):
 
     def init_list(self, items):
         values = self._drop_none(items)
-        span = values[0].span if values else Span(self.pre.sources[0], 0, 0)
-        return ast.InitList(values, span)
+        return ast.InitList(values, values[0].span if values else self._nowhere())
 
     def sampler_block(self, items):
         kw, *states = items
@@ -241,7 +244,7 @@ class _ToAst(Transformer):
 
     def sv_list(self, items):
         values = self._drop_none(items)
-        return ast.SVList(values, values[0].span if values else Span(self.pre.sources[0], 0, 0))
+        return ast.SVList(values, values[0].span if values else self._nowhere())
 
     def sv_construct(self, items):
         type_tok, *args = items
@@ -250,8 +253,7 @@ class _ToAst(Transformer):
     # ---- statements
     def block(self, items):
         stmts = [s for s in items if s is not None]
-        span = stmts[0].span if stmts else Span(self.pre.sources[0], 0, 0)
-        return ast.Block(stmts, span)
+        return ast.Block(stmts, stmts[0].span if stmts else self._nowhere())
 
     def empty_stmt(self, _items):
         return None
@@ -297,12 +299,9 @@ class _ToAst(Transformer):
         kw, init, cond, step, body = items
         return ast.ForStmt(init, cond, step, _as_stmt(body, self.span(kw)), self.span(kw))
 
-    def for_decl(self, items):
-        return self.decl_stmt(items)
+    for_decl = decl_stmt
 
-    def for_assign(self, items):
-        target, op, value = items
-        return ast.AssignStmt(target, op, value, target.span)
+    for_assign = assign_stmt
 
     def incdec(self, items):
         first, second = items
@@ -427,16 +426,17 @@ def _describe_token(tok: Token) -> str:
     return f"'{tok.value}'"
 
 
-def _syntax_error(
-    exc: UnexpectedInput, pre: Preprocessed, text: str, prev: Token | None, open_braces: list[Token]
-) -> EffectError:
+def _unterminated_comment(pre: Preprocessed, line: int, col: int) -> EffectError:
+    return EffectError("unterminated comment: '/*' has no matching '*/'", pre.span(line, col, 2))
+
+
+def _syntax_error(exc: UnexpectedInput, pre: Preprocessed, prev: Token | None, open_braces: list[Token]) -> EffectError:
+    text = pre.text
     if isinstance(exc, UnexpectedCharacters):
         span = pre.span(exc.line, exc.column)
         rest = text[exc.pos_in_stream : exc.pos_in_stream + 2]
         if rest == "/*":
-            return EffectError(
-                "unterminated comment: '/*' has no matching '*/'", pre.span(exc.line, exc.column, 2)
-            )
+            return _unterminated_comment(pre, exc.line, exc.column)
         if rest[:1] == '"':
             return EffectError("unterminated string", span)
         return EffectError(f"unexpected character '{rest[:1]}'", span)
@@ -452,9 +452,7 @@ def _syntax_error(
         return EffectError(f"unexpected end of file; expected {_describe_expected(expected)}", end)
     span = pre.span(tok.line, tok.column, max(1, len(tok.value)))
     if text[tok.start_pos : tok.start_pos + 2] == "/*":
-        return EffectError(
-            "unterminated comment: '/*' has no matching '*/'", pre.span(tok.line, tok.column, 2)
-        )
+        return _unterminated_comment(pre, tok.line, tok.column)
     if (
         "SEMICOLON" in expected
         and prev is not None
@@ -497,11 +495,13 @@ def _parse(pre: Preprocessed, start: str):
         prev = current
         tree = interactive.feed_eof()
     except UnexpectedInput as exc:
+        before = current  # the last token read before the error
         if isinstance(exc, UnexpectedToken) and exc.token is current:
+            # The parser rejected `current` itself: it was never taken, so neither is a brace it opened.
             if current is not None and current.type == "LBRACE" and open_braces:
                 open_braces.pop()
-            raise _syntax_error(exc, pre, pre.text, prev, open_braces) from None
-        raise _syntax_error(exc, pre, pre.text, current, open_braces) from None
+            before = prev
+        raise _syntax_error(exc, pre, before, open_braces) from None
     try:
         return _ToAst(pre).transform(tree)
     except VisitError as exc:

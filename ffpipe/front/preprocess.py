@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from ..diagnostics import EffectError, Source, Span
@@ -159,7 +160,8 @@ class _Preprocessor:
         return line
 
 
-def _replace_outside_strings(line: str, repl) -> str:
+def _replace_outside_strings(line: str, repl: Callable[[re.Match[str]], str]) -> str:
+    """`line` with `repl` applied to every identifier outside string literals and a trailing // comment."""
     parts = re.split(r'("(?:[^"\\]|\\.)*"|//.*$)', line)
     return "".join(p if i % 2 else _IDENT.sub(repl, p) for i, p in enumerate(parts))
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 from ..diagnostics import EffectError, Span
 from ..ir import nodes as ir
 from ..ir.nodes import INPUT, OUTPUT, Var, canonical_semantic
+from ..ir.rewrite import variables
 from ..ir.types import Type
 from . import ast
 from .ast_queries import assigned_names
@@ -136,31 +137,4 @@ class HlslLowerer(CallLowerer):
 
 def referenced_vars(stmts: list[ir.Stmt]) -> set[int]:
     """ids of the variables a statement list reads or writes."""
-    found: set[int] = set()
-
-    def expr(e: ir.Expr) -> None:
-        if isinstance(e, ir.Ref):
-            found.add(id(e.var))
-        elif isinstance(e, ir.Sample):
-            found.add(id(e.sampler))
-        for name in ("base", "operand", "left", "right", "cond", "if_true", "if_false", "coord"):
-            child = getattr(e, name, None)
-            if isinstance(child, ir.Expr):
-                expr(child)
-        for a in getattr(e, "args", ()):
-            expr(a)
-
-    def body(items: list[ir.Stmt]) -> None:
-        for s in items:
-            if isinstance(s, ir.Assign):
-                found.add(id(s.target))
-                expr(s.value)
-            elif isinstance(s, ir.If):
-                expr(s.cond)
-                body(s.then_body)
-                body(s.else_body)
-            elif isinstance(s, ir.Discard):
-                expr(s.cond)
-
-    body(stmts)
-    return found
+    return {id(v) for v in variables(stmts)}

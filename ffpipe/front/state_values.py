@@ -3,7 +3,7 @@ numbers, D3DCOLORs, parameter references. Every mistake names the state and list
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 
 from ..diagnostics import EffectError, Span, suggest
 from ..ffp import states as S
@@ -32,16 +32,16 @@ def d3dcolor(value: int) -> tuple[float, float, float, float]:
 class StateResolver:
     """Turns one parsed value into the Python value StateValue carries, for a known StateDef.
 
-    `constant(expr, n)` evaluates constructor/list items to floats; `is_parameter`, `textures` and `samplers`
+    `constant(expr)` evaluates a constructor or list item to floats; `parameters`, `textures` and `samplers`
     say which names exist; `compile` and `sampler_block` build programs and inline sampler states.
     """
 
     def __init__(
         self,
         constant: Callable[[ast.Expr], tuple[float, ...]],
-        parameters: set[str],
-        textures: set[str],
-        samplers: set[str],
+        parameters: Collection[str],
+        textures: Collection[str],
+        samplers: Collection[str],
         compile: Callable[[str, ast.SVCompile], object],
         sampler_block: Callable[[ast.SamplerBlock], object],
     ):

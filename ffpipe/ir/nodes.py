@@ -144,6 +144,17 @@ class Convert(Expr):
     type: Type
 
 
+def reshape_allowed(src: Type, dst: Type) -> bool:
+    """Whether a Convert may take a `src` value to the shape of `dst`: same shape, a scalar filling it, a
+    vector to its leading components (or first one), or a matrix to its upper-left block."""
+    return (
+        src.shape == dst.shape
+        or src.shape == ()
+        or (src.is_vector and (dst.is_vector or dst.shape == ()) and src.size >= dst.size)
+        or (src.is_matrix and dst.is_matrix and src.rows >= dst.rows and src.cols >= dst.cols)
+    )
+
+
 @dataclass(eq=False)
 class Select(Expr):
     """`cond ? a : b` per component; `cond` is bool, scalar or of the result's shape."""
@@ -248,8 +259,7 @@ class Program:
 
 TRUE = Const(BOOL, (1.0,))
 
-_SEMANTIC_ALIASES = {"SV_POSITION": "POSITION", "SV_TARGET": "COLOR", "VPOS": "VPOS", "DIFFUSE": "COLOR",
-                     "SPECULAR": "COLOR1"}
+_SEMANTIC_ALIASES = {"SV_POSITION": "POSITION", "SV_TARGET": "COLOR", "DIFFUSE": "COLOR", "SPECULAR": "COLOR1"}
 
 
 def canonical_semantic(text: str) -> str:

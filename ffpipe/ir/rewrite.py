@@ -1,9 +1,9 @@
-"""Generic IR rewriting: copy statements with some variables replaced by others."""
+"""Generic IR traversal: copy statements with some variables replaced by others, or list the variables used."""
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 
 from .nodes import Expr, Stmt, Var
 
@@ -25,3 +25,16 @@ def substitute(node: object, mapping: Mapping[Var, Var]) -> object:
                    for f in dataclasses.fields(node) if f.name != "span"}
         return dataclasses.replace(node, **changes)
     return node
+
+
+def variables(node: object) -> Iterator[Var]:
+    """Every Var that `node` (an Expr, a Stmt, or a list/tuple of them) reads or writes, repeats included."""
+    if isinstance(node, Var):
+        yield node
+    elif isinstance(node, (list, tuple)):
+        for n in node:
+            yield from variables(n)
+    elif isinstance(node, (Expr, Stmt)) and dataclasses.is_dataclass(node):
+        for f in dataclasses.fields(node):
+            if f.name != "span":
+                yield from variables(getattr(node, f.name))

@@ -17,20 +17,21 @@ from .types import BOOL, FLOAT, Type, mat, vec
 FRAGMENT_DEFAULT_INPUTS = ("COLOR0", "COLOR1", "VPOS0", "VFACE0")
 
 
+def _declarations(program: ir.Program) -> tuple[tuple[str, list[ir.Var]], ...]:
+    """Each variable list of `program` with the kind its members must have."""
+    return (
+        (ir.INPUT, program.inputs),
+        (ir.OUTPUT, program.outputs),
+        (ir.UNIFORM, program.uniforms),
+        (ir.SAMPLER, program.samplers),
+        (ir.LOCAL, program.locals),
+    )
+
 
 class _Checker:
     def __init__(self, program: ir.Program):
         self.program = program
-        self.declared = {
-            id(v)
-            for v in (
-                *program.inputs,
-                *program.outputs,
-                *program.uniforms,
-                *program.samplers,
-                *program.locals,
-            )
-        }
+        self.declared = {id(v) for _kind, vars_ in _declarations(program) for v in vars_}
         self.span: Span | None = program.span
 
     def fail(self, message: str) -> EffectError:
@@ -145,13 +146,7 @@ class _Checker:
             src = self.expr(e.operand)
             self.numeric(src, "Convert")
             dst = e.type
-            ok = (
-                src.shape == dst.shape
-                or src.shape == ()
-                or (src.is_vector and (dst.is_vector or dst.shape == ()) and src.size >= dst.size)
-                or (src.is_matrix and dst.is_matrix and src.rows >= dst.rows and src.cols >= dst.cols)
-            )
-            if not ok or dst.is_sampler:
+            if not ir.reshape_allowed(src, dst) or dst.is_sampler:
                 raise self.fail(f"Convert from {src} to {dst}")
             return dst
         if isinstance(e, ir.Select):
@@ -171,7 +166,7 @@ class _Checker:
             want = vec(2) if e.mode == "plain" else vec(4)
             if coord != want:
                 raise self.fail(f"sample ({e.mode}) coordinate must be {want}, got {coord}")
-            return e.type if e.type == vec(4) else vec(4)
+            return vec(4)
         raise self.fail(f"unknown expression {type(e).__name__}")
 
     def numeric(self, t: Type, what: str) -> None:
@@ -267,17 +262,12 @@ def validate_program(program: ir.Program) -> None:
     """Check types and declarations throughout `program`; raise EffectError on the first problem."""
     checker = _Checker(program)
     names: set[str] = set()
-    for v in (*program.inputs, *program.outputs, *program.uniforms, *program.samplers, *program.locals):
-        if v.name in names and v.kind in (ir.LOCAL, ir.INPUT, ir.OUTPUT):
-            raise checker.fail(f"two variables are named '{v.name}'")
-        names.add(v.name)
-    for kind, vars_ in (
-        (ir.INPUT, program.inputs),
-        (ir.OUTPUT, program.outputs),
-        (ir.UNIFORM, program.uniforms),
-        (ir.SAMPLER, program.samplers),
-        (ir.LOCAL, program.locals),
-    ):
+    for _kind, vars_ in _declarations(program):
+        for v in vars_:
+            if v.name in names and v.kind in (ir.LOCAL, ir.INPUT, ir.OUTPUT):
+                raise checker.fail(f"two variables are named '{v.name}'")
+            names.add(v.name)
+    for kind, vars_ in _declarations(program):
         for v in vars_:
             if v.kind != kind:
                 raise checker.fail(f"'{v.name}' is listed as {kind} but is {v.kind}")

@@ -133,8 +133,7 @@ def _vertex_stage(frame: Frame, draw: DrawPass) -> tuple[np.ndarray, np.ndarray,
     assert pass_.vertex is not None and pass_.fragment is not None
     geometry = frame.geometry
     samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
-    n = next(iter(geometry.attributes.values())).shape[0] if geometry.attributes else 0
-    res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=n)
+    res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=geometry.vertex_count)
     if "POSITION0" not in res.outputs:
         raise UsageError(f"vertex program of pass '{pass_.name}' writes no POSITION")
     pos = res.outputs["POSITION0"].astype(F32).copy()

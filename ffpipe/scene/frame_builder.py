@@ -22,15 +22,21 @@ from .semantics import SceneContext
 from .textures import check_texture_overrides, resolve_textures
 
 
+def technique_label(effect: Effect, technique: Technique) -> str:
+    """The name a user gives for a technique: its own, or `technique<index>` for an unnamed one."""
+    return technique.name or f"technique{effect.techniques.index(technique)}"
+
+
 def pick_technique(effect: Effect, name: str | None) -> Technique:
-    """A technique by name (the first when None); UsageError listing the available ones."""
-    available = ", ".join(t.name or "<unnamed>" for t in effect.techniques) or "none"
+    """A technique by label (see `technique_label`; the first when None); UsageError listing the labels."""
     if not effect.techniques:
         raise UsageError(f"{effect.path}: the effect has no technique")
-    try:
-        return effect.technique(name)
-    except KeyError:
-        raise UsageError(f"{effect.path}: no technique '{name}'; available: {available}") from None
+    if name is None:
+        return effect.techniques[0]
+    labels = [technique_label(effect, t) for t in effect.techniques]
+    if name not in labels:
+        raise UsageError(f"{effect.path}: no technique '{name}'; available: {', '.join(labels)}")
+    return effect.techniques[labels.index(name)]
 
 
 def with_default_colors(geometry: Geometry, passes: Iterable[Pass]) -> Geometry:
@@ -41,7 +47,7 @@ def with_default_colors(geometry: Geometry, passes: Iterable[Pass]) -> Geometry:
     missing = sorted(s for s in wanted if s in MISSING_VERTEX_COLORS and s not in geometry.attributes)
     if not missing:
         return geometry
-    count = next(iter(geometry.attributes.values())).shape[0] if geometry.attributes else 0
+    count = geometry.vertex_count
     attributes = dict(geometry.attributes)
     for semantic in missing:
         attributes[semantic] = np.tile(np.array(MISSING_VERTEX_COLORS[semantic], np.float32), (count, 1))

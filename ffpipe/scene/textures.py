@@ -146,7 +146,8 @@ def _override_for(effect: Effect, texture: str, user: Mapping[str, str | Path]) 
 def texture_image(effect: Effect, texture: str, user_textures: Mapping[str, str | Path],
                   mips: bool, uniforms_for: UniformsFor | None = None) -> TextureImage:
     """The image behind a texture name: --texture override, else the effect's resource file, else its
-    texture shader (baked once per effect and texture); UsageError saying how to bind an unbound one."""
+    texture shader (baked once per effect text, texture and uniform values); UsageError saying how to bind an
+    unbound one."""
     override = _override_for(effect, texture, user_textures)
     if override is not None:
         return load_texture_image(override, mips)
@@ -155,7 +156,8 @@ def texture_image(effect: Effect, texture: str, user_textures: Mapping[str, str 
         return load_texture_image(_effect_dir(effect) / decl.resource, mips)
     if decl is not None and decl.function is not None:
         uniforms = uniforms_for(decl.function) if uniforms_for else {}
-        key = (effect.path, texture, decl.width, decl.height, mips,
+        # The effect's text is in the key: two effects may share a path (text loaded in memory) and a name.
+        key = (effect.path, effect.source.text, texture, decl.width, decl.height, mips,
                tuple(sorted((k, v.tobytes()) for k, v in uniforms.items())))
         if key not in _BAKED:
             _BAKED[key] = bake_texture(decl, uniforms, mips)

@@ -55,7 +55,8 @@ def _font(size: int = FONT_SIZE):
         return ImageFont.load_default()
 
 
-def _wrap(draw, text: str, font, width: int) -> list[str]:
+def wrap_lines(draw, text: str, font, width: int) -> list[str]:
+    """`text` broken at spaces (and at its newlines) into lines no wider than `width` pixels in `font`."""
     lines: list[str] = []
     for paragraph in text.split("\n"):
         line = ""
@@ -100,7 +101,7 @@ def composite(comparison: Comparison, gpu_img: np.ndarray, interp_img: np.ndarra
     width = 3 * pw + 4 * MARGIN
     probe = ImageDraw.Draw(Image.new("RGB", (1, 1)))
     text_width = width - 2 * MARGIN
-    lines = [ln for text in caption_lines(comparison, meta) for ln in _wrap(probe, text, font, text_width)]
+    lines = [ln for text in caption_lines(comparison, meta) for ln in wrap_lines(probe, text, font, text_width)]
     height = MARGIN + line_h + ph + MARGIN + len(lines) * line_h + MARGIN
     canvas = Image.new("RGB", (width, height), (255, 255, 255))
     draw = ImageDraw.Draw(canvas)

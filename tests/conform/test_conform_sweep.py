@@ -7,7 +7,6 @@ import itertools
 import os
 
 import numpy as np
-import pytest
 
 from ffpipe import api
 from ffpipe.conform import cases as C
@@ -18,15 +17,7 @@ from ffpipe.conform.scene import effect_text
 from ffpipe.diagnostics import Diagnostics
 from ffpipe.load import load_text
 from ffpipe.scene.frame_builder import build_frame
-
-
-def require_gl() -> None:
-    try:
-        api.backend("gpu").renderer  # noqa: B018 - creating the context is the probe
-    except Exception as err:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"CI must have llvmpipe through EGL: {err}")
-        pytest.skip(f"no GL context: {err}")
+from tests.environment import require_gl
 
 
 def test_all_pairs_covers_every_pair_of_every_two_parameters():

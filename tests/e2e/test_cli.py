@@ -11,8 +11,7 @@ import pytest
 
 from ffpipe.cli import main
 from ffpipe.imageio import load_png, save_png
-
-from .conftest import require_gl
+from tests.environment import require_gl
 
 
 def run(capsys, *argv):

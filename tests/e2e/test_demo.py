@@ -8,8 +8,7 @@ import numpy as np
 from PIL import Image
 
 from ffpipe.cli import main
-
-from .conftest import require_gl
+from tests.environment import require_gl
 
 FIGURES = ("lookup.png", "color_only.png", "alpha_only.png", "final.png", "sheet.png")
 

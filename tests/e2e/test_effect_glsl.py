@@ -14,6 +14,7 @@ import pytest
 from ffpipe import api
 from ffpipe.load import load
 from ffpipe.resources import effects_dir
+from tests.environment import require_glslang
 
 from .conftest import EFFECT_FILES
 
@@ -35,21 +36,12 @@ def test_emitted_glsl_matches_the_snapshot(name, target, tmp_path):
         assert path.read_text() == snapshot.read_text(), f"{path.name} differs from its snapshot"
 
 
-def _glslang() -> str:
-    tool = shutil.which("glslangValidator")
-    if tool is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("glslangValidator is required in CI (Debian package glslang-tools)")
-        pytest.skip("glslangValidator not installed (Debian package glslang-tools)")
-    return tool
-
-
 @pytest.mark.parametrize("target", api.TARGETS)
 @pytest.mark.parametrize("name", EFFECT_FILES)
 def test_emitted_glsl_passes_glslang(name, target, tmp_path):
     from ffpipe.back.glsl import glslang_validate
 
-    _glslang()
+    require_glslang()
     for path in api.compile_effect(load(effects_dir() / name), tmp_path, target=target):
         stage = "vert" if path.suffix == ".vert" else "frag"
         log = glslang_validate(path.read_text(), stage)

@@ -12,8 +12,7 @@ import pytest
 
 from ffpipe import api
 from ffpipe.load import load
-
-from .conftest import require_gl
+from tests.environment import require_gl
 
 
 @pytest.fixture(scope="module")

@@ -10,8 +10,9 @@ import pytest
 from ffpipe import api
 from ffpipe.load import load
 from ffpipe.resources import effects_dir
+from tests.environment import require_gl
 
-from .conftest import EFFECT_FILES, require_gl
+from .conftest import EFFECT_FILES
 
 
 @pytest.mark.parametrize("name", EFFECT_FILES)

@@ -9,8 +9,7 @@ import pytest
 
 from ffpipe import api
 from ffpipe.load import load_text
-
-from .conftest import require_gl
+from tests.environment import require_gl
 
 VPOS_FX = """
 float4 VS(float4 p : POSITION) : POSITION { return p; }

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 from ffp_kit import SOURCE, lower, make_pass
 
+from ffpipe.back.glsl import emit_pass
 from ffpipe.diagnostics import Diagnostics, EffectError, Span
 from ffpipe.ffp import lower_pass
 from ffpipe.ir.module import Effect, Parameter, ParamRef, RenderState, SamplerDecl, SamplerState, StateValue
@@ -13,8 +14,13 @@ from ffpipe.ir.types import FLOAT, SAMPLER2D
 
 
 def test_render_state_defaults() -> None:
+    # The D3D9 defaults (d3d9types.h numbers): CullMode CCW (3), ZEnable TRUE, ZWriteEnable TRUE,
+    # ZFunc LESSEQUAL (4), no blending, SrcBlend ONE (2), DestBlend ZERO (1), BlendOp ADD (1),
+    # BlendFactor 0xFFFFFFFF, ColorWriteEnable RED | GREEN | BLUE | ALPHA.
     _, p, _ = lower({})
-    assert p.render == RenderState()
+    assert p.render == RenderState(cull_mode=3, z_enable=True, z_write=True, z_func=4, alpha_blend=False,
+                                   src_blend=2, dest_blend=1, blend_op=1, blend_factor=(1.0, 1.0, 1.0, 1.0),
+                                   color_write=0xF)
 
 
 def test_render_states_convert_to_typed_fields() -> None:
@@ -104,9 +110,9 @@ def test_lowering_twice_gives_the_same_pass() -> None:
     effect, p = make_pass({"Texture[0]": ParamRef("T0"), "ColorOp[0]": "MODULATE4X",
                            "ColorArg2[0]": "TEXTURE | ALPHAREPLICATE", "TextureFactor": (1.0, 0.0, 0.0, 1.0)})
     lower_pass(effect, p, Diagnostics())
-    first = (len(p.fragment.body), len(p.vertex.body), dict(p.constants), dict(p.samplers))
+    first = (emit_pass(p), dict(p.constants), dict(p.samplers), p.render)
     lower_pass(effect, p, Diagnostics())
-    assert (len(p.fragment.body), len(p.vertex.body), dict(p.constants), dict(p.samplers)) == first
+    assert (emit_pass(p), dict(p.constants), dict(p.samplers), p.render) == first
     assert p.fragment.name == "ffp_fragment"
 
 

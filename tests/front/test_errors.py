@@ -243,6 +243,25 @@ def test_initializer_with_the_wrong_count():
     )
 
 
+@pytest.mark.parametrize(
+    "decl, message",
+    [
+        ("float4 q = (float4)p.xyz;", "cannot cast float3 to float4"),
+        ("float4x4 q = (float4x4)(float3x3)WVP;", "cannot cast float3x3 to float4x4"),
+        ("float2x2 q = (float2x2)p;", "cannot cast float4 to float2x2"),
+    ],
+)
+def test_cast_may_only_truncate_or_broadcast(decl, message):
+    assert f"error: {message}" in error(vertex_effect(f"    {decl}\n    return p;")).splitlines()[0]
+
+
+def test_empty_initializer_list_is_an_error():
+    # `{}` has no value to broadcast, even for a scalar (it once became a constant of no values).
+    assert error("float a = {};\n").splitlines()[0] == (
+        "t.fx: error: the initializer of 'a' has 0 values; float needs 1"
+    )
+
+
 def test_texture_shader_function_missing():
     text = 'texture T < string function = "MakeIt"; >;\n'
     assert error(text).splitlines()[0] == "t.fx:1:31: error: texture shader function 'MakeIt' is not defined"

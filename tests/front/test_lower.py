@@ -15,11 +15,15 @@ from . import irtext
 from .conftest import parse, vertex_effect
 
 
-def vertex(body: str, **kw) -> ir.Program:
-    effect = parse(vertex_effect(body, **kw))
-    program = effect.techniques[0].passes[0].vertex
+def compiled(text: str, stage: str = "vertex") -> ir.Program:
+    """The validated vertex (or fragment) program of the first pass of `text`."""
+    program = getattr(parse(text).techniques[0].passes[0], stage)
     validate_program(program)
     return program
+
+
+def vertex(body: str, **kw) -> ir.Program:
+    return compiled(vertex_effect(body, **kw))
 
 
 def returned(program: ir.Program, semantic: str = "POSITION0") -> ir.Expr:
@@ -130,8 +134,7 @@ def test_plain_and_out_parameters_are_inputs_and_outputs():
         "out float2 uv : TEXCOORD3) { oPos = pos; uv = n.xy; }\n"
         "technique T { pass P { VertexShader = compile vs_1_1 f(); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
-    validate_program(program)
+    program = compiled(text)
     assert [(v.semantic, v.type) for v in program.inputs] == [("POSITION0", FLOAT4), ("NORMAL0", FLOAT3)]
     assert [(v.semantic, v.type) for v in program.outputs] == [("POSITION0", FLOAT4), ("TEXCOORD3", vec(2))]
 
@@ -143,8 +146,7 @@ def test_struct_inputs_and_outputs_are_flattened_per_field():
         "O f(I i) { O o; o.p = i.p; o.d = i.c; o.s = 0; return o; }\n"
         "technique T { pass P { VertexShader = compile vs_1_1 f(); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
-    validate_program(program)
+    program = compiled(text)
     assert [v.semantic for v in program.inputs] == ["POSITION0", "COLOR0"]
     assert [v.semantic for v in program.outputs] == ["POSITION0", "COLOR0", "COLOR1"]
 
@@ -155,8 +157,7 @@ def test_uniform_entry_parameters_bind_the_compile_arguments():
         "float4 f(float4 p : POSITION, uniform float s, uniform float4 k) : POSITION { return p * s + k; }\n"
         "technique T { pass P { VertexShader = compile vs_2_0 f(3, K); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
-    validate_program(program)
+    program = compiled(text)
     assert irtext.program(program).splitlines()[-1] == "out_position = ((p * 3) + K)"
     assert [u.name for u in program.uniforms] == ["K"]
 
@@ -167,8 +168,7 @@ def test_pixel_shader_outputs_color0_and_reads_its_semantics():
         "float4 ps(float2 uv : TEXCOORD1, float4 c : COLOR) : COLOR { return tex2D(S, uv) * c; }\n"
         "technique T { pass P { PixelShader = compile ps_2_0 ps(); } }"
     )
-    program = parse(text).techniques[0].passes[0].fragment
-    validate_program(program)
+    program = compiled(text, "fragment")
     assert program.stage == "fragment"
     assert [v.semantic for v in program.inputs] == ["TEXCOORD1", "COLOR0"]
     assert [(v.semantic, v.type) for v in program.outputs] == [("COLOR0", FLOAT4)]
@@ -190,7 +190,7 @@ def test_struct_field_swizzle_lvalue_masks_the_field_variable():
         "O f(float4 p : POSITION) { O o; o.p = p; o.uv.x = p.z; o.uv.y = 1; return o; }\n"
         "technique T { pass P { VertexShader = compile vs_1_1 f(); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
+    program = compiled(text)
     masked = [(s.target.name, s.mask) for s in program.body if isinstance(s, ir.Assign) and s.mask]
     assert masked == [("o_uv", (0,)), ("o_uv", (1,))]
 
@@ -297,6 +297,7 @@ def test_scalar_cast_takes_the_first_component():
         ("mul((float4x3)WVP, p.xyz)", vec(4)),  # float4x3 * float3
         ("mul(p, (float4x3)WVP)", vec(3)),
         ("mul((float2x4)WVP, (float4x3)WVP)", mat(2, 3)),
+        ("mul(WVP, WVP)", mat(4, 4)),
     ],
 )
 def test_mul_overloads(expr, result):
@@ -310,18 +311,6 @@ def test_mul_by_a_scalar_is_a_product_and_of_two_vectors_a_dot():
     a, b = program.body[0].value, program.body[1].value
     assert isinstance(a, ir.Binary) and a.op == "*" and a.type == FLOAT4
     assert isinstance(b, ir.Call) and b.func == "dot" and b.type == FLOAT
-
-
-def test_mul_result_types_directly():
-    program = vertex(
-        "    float3 a = mul(p, (float4x3)WVP);\n    float4x4 m = mul(WVP, WVP);\n"
-        "    float4 c = mul(WVP, p);\n    float d = mul(p, p);\n    return c * d + a.x + m[1];"
-    )
-    values = {s.target.name: s.value for s in program.body if isinstance(s, ir.Assign)}
-    assert values["a"].type == vec(3) and values["a"].func == "mul"
-    assert values["m"].type == mat(4, 4) and values["m"].func == "mul"
-    assert values["c"].type == vec(4) and values["c"].func == "mul"
-    assert values["d"].type == FLOAT and values["d"].func == "dot"
 
 
 def test_matrix_row_index_is_an_index_node():
@@ -367,6 +356,16 @@ def test_vector_truncation_warns():
         "t.fx:4:16: warning: implicit truncation of float4 to float3 (the initializer of 'v')\n"
         "        float3 v = p;\n"
         "                   ^"
+    ]
+
+
+def test_static_initializer_is_evaluated_once_and_warns_once():
+    diags = Diagnostics()
+    parse("static const float3 S = float4(1, 2, 3, 4);\n", diags)
+    assert diags.warnings == [
+        "t.fx:1:25: warning: implicit truncation of float4 to float3 (the initializer of 'S')\n"
+        "    static const float3 S = float4(1, 2, 3, 4);\n"
+        "                            ^~~~~~"
     ]
 
 
@@ -447,8 +446,7 @@ def test_clip_and_discard_in_a_pixel_shader():
         "float4 ps(float4 c : COLOR0) : COLOR { clip(c.a - 0.5); if (c.r > 0.9) discard; return c; }\n"
         "technique T { pass P { PixelShader = compile ps_2_0 ps(); } }"
     )
-    program = parse(text).techniques[0].passes[0].fragment
-    validate_program(program)
+    program = compiled(text, "fragment")
     assert irtext.program(program).splitlines() == [
         "discard if ((c.w - 0.5) < 0)",
         "if (c.x > 0.9)",
@@ -463,7 +461,7 @@ def test_pixel_shader_taking_the_vertex_struct_keeps_only_what_it_reads():
         "float4 ps(V IN) : COLOR { return IN.c; }\n"
         "technique T { pass P { PixelShader = compile ps_2_0 ps(); } }"
     )
-    program = parse(text).techniques[0].passes[0].fragment
+    program = compiled(text, "fragment")
     assert [v.semantic for v in program.inputs] == ["COLOR0"]
 
 
@@ -509,7 +507,7 @@ def test_struct_zero_cast_initialises_every_field():
         "O f(float4 p : POSITION) { O o = (O)0; o.p = p; return o; }\n"
         "technique T { pass P { VertexShader = compile vs_1_1 f(); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
+    program = compiled(text)
     assert irtext.program(program).splitlines() == [
         "o_p = float4(0,0,0,0)",
         "o_uv = float2(0,0)",
@@ -528,7 +526,6 @@ def test_struct_values_pass_through_functions():
         "{ return float4(light(make(p.xyz), n), 1); }\n"
         "technique T { pass P { VertexShader = compile vs_1_1 f(); } }"
     )
-    program = parse(text).techniques[0].passes[0].vertex
-    validate_program(program)
+    program = compiled(text)
     assert irtext.program(program).splitlines()[-1] == "out_position = float4(light_result, 1)"
     assert not [v for v in program.locals if v.type.is_sampler]

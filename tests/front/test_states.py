@@ -201,3 +201,13 @@ def test_sampler_declaration_states():
 def test_comments_are_ignored_everywhere():
     values = states_of("// a comment\n CullMode /* inline */ = /* x */ None; // trailing\n/* multi\nline */")
     assert values[("CullMode", None)] == 1
+
+
+def test_a_global_sampler_state_may_name_a_parameter_declared_before_it():
+    from ffpipe.front import parse_text
+
+    effect = parse_text("int Aniso = 4;\ntexture T;\n"
+                        "sampler S = sampler_state { Texture = <T>; MaxAnisotropy = <Aniso>; };\n", "s.fx")
+    decl = effect.samplers["S"]
+    assert decl.texture == "T"
+    assert decl.states["MaxAnisotropy"].value.name == "Aniso"

@@ -81,6 +81,20 @@ def test_expression_type_must_be_what_it_computes():
     bad(p, "Call claims type float4 but computes float")
 
 
+@pytest.mark.parametrize(
+    "src, dst",
+    [
+        (FLOAT3, FLOAT4),  # a vector cannot grow
+        (mat(3, 3), mat(4, 3)),  # nor a matrix gain rows
+        (FLOAT4, mat(2, 2)),  # a vector is no matrix
+    ],
+)
+def test_convert_only_broadcasts_a_scalar_or_shrinks(src, dst):
+    t = ir.Var("t", dst, ir.LOCAL)
+    p = fragment(ir.Assign(t, ir.Convert(ir.Const(src, (0,) * src.size), dst)), locals_=[t])
+    bad(p, f"Convert from {src} to {dst}")
+
+
 def test_sample_coordinate_shape():
     s = ir.Var("s", SAMPLER2D, ir.SAMPLER)
     p = fragment(samplers=[s])

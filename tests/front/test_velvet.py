@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from ffpipe.diagnostics import Diagnostics
-from ffpipe.ffp import states as S
 from ffpipe.front import parse_file
 from ffpipe.ir import nodes as ir
 from ffpipe.ir.module import ParamRef
@@ -85,7 +84,9 @@ def test_stage_zero_states(velvet):
             if k[0] not in ("VertexShader", "Texture")
         }
 
-    top, ta = S.ENUMS["TOP"], S.ENUMS["TA"]
+    # D3D9 numbers (d3d9types.h), independent of the ffp/states.py tables the front end reads.
+    modulate4x, selectarg1 = 6, 2  # D3DTOP_*
+    texture, alphareplicate = 2, 0x20  # D3DTA_*
     common = {
         ("PixelShader", None): None,
         ("MinFilter", 0): 2,
@@ -96,15 +97,15 @@ def test_stage_zero_states(velvet):
     assert states(0) == {
         **common,
         ("MipFilter", 0): 0,
-        ("ColorOp", 0): top["MODULATE4X"],
-        ("ColorArg1", 0): ta["TEXTURE"],
-        ("ColorArg2", 0): ta["TEXTURE"] | ta["ALPHAREPLICATE"],
+        ("ColorOp", 0): modulate4x,
+        ("ColorArg1", 0): texture,
+        ("ColorArg2", 0): texture | alphareplicate,
     }
-    assert states(1) == {**common, ("ColorOp", 0): top["SELECTARG1"], ("ColorArg1", 0): ta["TEXTURE"]}
+    assert states(1) == {**common, ("ColorOp", 0): selectarg1, ("ColorArg1", 0): texture}
     assert states(2) == {
         **common,
-        ("ColorOp", 0): top["SELECTARG1"],
-        ("ColorArg1", 0): ta["TEXTURE"] | ta["ALPHAREPLICATE"],
+        ("ColorOp", 0): selectarg1,
+        ("ColorArg1", 0): texture | alphareplicate,
     }
     for t in velvet.techniques:
         texture = t.passes[0].states[("Texture", 0)].value

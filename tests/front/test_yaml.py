@@ -61,6 +61,13 @@ def test_yaml_effect_gives_the_same_states_as_the_fx_form():
     from_fx = parse_text(FX, "e.fx")
     assert [t.name for t in from_yaml.techniques] == ["Main", "Other"]
     assert plain_states(from_yaml) == plain_states(from_fx)
+    # Both forms share the lowering, so check a few values against D3D9's numbers too.
+    states = {k: v.value for k, v in from_yaml.techniques[0].passes[0].states.items()}
+    assert states[("ColorOp", 0)] == 6  # D3DTOP_MODULATE4X
+    assert states[("ColorArg2", 0)] == 0x22  # D3DTA_TEXTURE | D3DTA_ALPHAREPLICATE
+    assert states[("TextureFactor", None)] == (0x33 / 255, 0x33 / 255, 0x33 / 255, 0xDD / 255)
+    assert states[("Constant", 1)] == (0.5, 0.25, 0.0, 1.0)
+    assert states[("CullMode", None)] == 1  # D3DCULL_NONE
     vs = from_yaml.techniques[0].passes[0].vertex
     assert [v.semantic for v in vs.outputs] == ["POSITION0"]
     assert list(from_yaml.parameters) == ["WVP"]

@@ -7,6 +7,8 @@ import numpy as np
 import pytest
 from raster_kit import per_triangle_masks
 
+from tests.environment import missing
+
 W, H = 96, 80
 VERTEX = "#version 330\nin vec4 pos;\nvoid main() { gl_Position = pos; }\n"
 FRAGMENT = "#version 330\nout vec4 color;\nvoid main() { color = vec4(1.0); }\n"
@@ -18,7 +20,7 @@ def gl():
     try:
         ctx = moderngl.create_context(standalone=True, backend="egl")
     except Exception as e:  # no EGL / no Mesa on this machine
-        pytest.skip(f"no EGL context: {type(e).__name__}: {e}")
+        missing(f"no EGL context: {type(e).__name__}: {e}", f"CI must have llvmpipe through EGL: {e}")
     renderer = ctx.info.get("GL_RENDERER", "")
     if "llvmpipe" not in renderer:
         ctx.release()

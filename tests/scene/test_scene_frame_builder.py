@@ -75,3 +75,24 @@ def test_user_mistakes_are_usage_errors(kwargs, message):
     args = {"size": (4, 4), **kwargs}
     with pytest.raises(UsageError, match=message):
         build_frame(_effect(), "Main", "quad", **args)
+
+
+def test_an_unnamed_technique_is_picked_by_its_index_label():
+    effect = _effect()
+    effect.techniques[1].name = ""
+    frame = build_frame(effect, "technique1", "quad", (4, 4))
+    assert [d.pass_.name for d in frame.passes] == ["P1"]
+    with pytest.raises(UsageError, match="no technique 'Other'; available: Main, technique1"):
+        build_frame(effect, "Other", "quad", (4, 4))
+
+
+def test_a_missing_diffuse_colour_is_white_for_every_vertex():
+    from ffpipe.frame import Geometry
+    from ffpipe.scene.frame_builder import with_default_colors
+
+    geometry = Geometry({"POSITION0": np.zeros((3, 4), np.float32)}, np.array([[0, 1, 2]], np.int32))
+    assert geometry.vertex_count == 3
+    tech = _effect(("POSITION0", "COLOR0")).techniques[0]
+    colors = with_default_colors(geometry, tech.passes).attributes["COLOR0"]
+    np.testing.assert_array_equal(colors, np.ones((3, 4)))
+    assert "COLOR0" not in geometry.attributes  # the mesh itself is unchanged

@@ -140,3 +140,17 @@ def test_baked_texture_is_cached_per_effect_and_texture(tmp_path, monkeypatch):
     a = resolve_textures(effect, _pass_reading("L"), {})
     b = resolve_textures(effect, _pass_reading("L"), {})
     assert calls == [4] and a["s0"].image is b["s0"].image
+
+
+def test_two_effects_with_one_path_and_texture_name_bake_their_own_shaders():
+    from ffpipe.load import load_text
+    from ffpipe.scene.textures import texture_image
+
+    def effect(value: str):
+        return load_text(f"float4 F(float2 uv : POSITION, float2 ts : PSIZE) : COLOR {{ return {value}; }}\n"
+                         'texture T < string function = "F"; int width = 2; int height = 2; >;\n', "<same>")
+
+    red = texture_image(effect("float4(1, 0, 0, 1)"), "T", {}, mips=False)
+    blue = texture_image(effect("float4(0, 0, 1, 1)"), "T", {}, mips=False)
+    assert tuple(red.levels[0][0, 0]) == (255, 0, 0, 255)
+    assert tuple(blue.levels[0][0, 0]) == (0, 0, 255, 255)

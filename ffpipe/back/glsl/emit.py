@@ -16,9 +16,10 @@ from ...ir.module import Pass
 from ...ir.nodes import FRAGMENT, VERTEX, Program, Var
 from ...ir.types import FLOAT4, Type
 from . import conventions, names, templates, usage
-from .expressions import XYZW, ExprPrinter, literal, zero_value
+from .expressions import ExprPrinter, literal, zero_value
 from .helpers import helper_source
 from .statements import StatementWriter
+from .syntax import XYZW
 from .targets import Target
 from .targets import target as lookup_target
 
@@ -138,10 +139,7 @@ def _adapt(text: str, src: Type, dst: Type) -> str:
     n_src, n_dst = src.size, dst.size
     if src.shape == dst.shape:
         return f"{conventions.glsl_type(dst)}({text})"
-    if n_dst <= n_src:
-        parts = _components(text, src)[:n_dst]
-    else:
-        parts = _components(text, src) + [literal(_INPUT_DEFAULT[i], dst.base) for i in range(n_src, n_dst)]
+    parts = (_components(text, src) + _defaults(dst.base, n_src, n_dst))[:n_dst]
     if dst.is_scalar:
         return parts[0] if src.base == dst.base else f"{dst.base}({parts[0]})"
     if n_dst <= n_src and not src.is_scalar:
@@ -150,8 +148,13 @@ def _adapt(text: str, src: Type, dst: Type) -> str:
     return f"{conventions.glsl_type(dst)}({', '.join(parts)})"
 
 
+def _defaults(base: str, start: int, stop: int) -> list[str]:
+    """Components start..stop-1 of the default (0, 0, 0, 1) as literals of `base`."""
+    return [literal(_INPUT_DEFAULT[i], base) for i in range(start, stop)]
+
+
 def _default_input(t: Type) -> str:
-    parts = [literal(_INPUT_DEFAULT[i], t.base) for i in range(t.size)]
+    parts = _defaults(t.base, 0, t.size)
     return parts[0] if t.is_scalar else f"{conventions.glsl_type(t)}({', '.join(parts)})"
 
 

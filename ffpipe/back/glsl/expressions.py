@@ -31,9 +31,7 @@ from ...ir.types import Type
 from . import conventions
 from .helpers import PREFIX
 from .names import NameTable
-from .syntax import arguments, strip_parens
-
-XYZW = "xyzw"
+from .syntax import XYZW, arguments, strip_parens
 
 _COMPARE_FUNCS = {"<": "lessThan", "<=": "lessThanEqual", ">": "greaterThan", ">=": "greaterThanEqual",
                   "==": "equal", "!=": "notEqual"}

@@ -6,26 +6,32 @@ shader then declares only the helpers it uses, each overloaded for the sizes GLS
 
 from __future__ import annotations
 
+from ...ir.types import vec
+from .conventions import glsl_type
+from .syntax import XYZW
+
 PREFIX = "ffpipe_"
-_VEC = {"float": ("float", "vec2", "vec3", "vec4"), "int": ("int", "ivec2", "ivec3", "ivec4"),
-        "bool": ("bool", "bvec2", "bvec3", "bvec4")}
-_XYZW = "xyzw"
+
+
+def _vec(n: int, base: str) -> str:
+    return glsl_type(vec(n, base))
 
 
 def _per_component(ret: str, n: int, expr: str) -> str:
     """`ret(f(x), f(y), ...)` with `expr` written for component `{c}`."""
-    return f"{ret}({', '.join(expr.format(c=_XYZW[i]) for i in range(n))})"
+    return f"{ret}({', '.join(expr.format(c=XYZW[i]) for i in range(n))})"
 
 
 def _fmod() -> list[str]:
     # HLSL fmod keeps the sign of x (truncation), unlike GLSL mod (floor).
-    return [f"{t} {PREFIX}fmod({t} x, {t} y) {{ return x - y * trunc(x / y); }}" for t in _VEC["float"]]
+    return [f"{t} {PREFIX}fmod({t} x, {t} y) {{ return x - y * trunc(x / y); }}"
+            for t in (_vec(n, "float") for n in (1, 2, 3, 4))]
 
 
 def _logic(name: str, op: str) -> list[str]:
     out = []
     for n in (2, 3, 4):
-        t = _VEC["bool"][n - 1]
+        t = _vec(n, "bool")
         body = _per_component(t, n, "a.{c} " + op + " b.{c}")
         out.append(f"{t} {PREFIX}{name}({t} a, {t} b) {{ return {body}; }}")
     return out
@@ -35,7 +41,7 @@ def _select(base: str) -> list[str]:
     # GLSL before 4.50 has mix(x, y, bvec) for float vectors only.
     out = []
     for n in (2, 3, 4):
-        b, t = _VEC["bool"][n - 1], _VEC[base][n - 1]
+        b, t = _vec(n, "bool"), _vec(n, base)
         body = _per_component(t, n, "c.{c} ? a.{c} : b.{c}")
         out.append(f"{t} {PREFIX}select({b} c, {t} a, {t} b) {{ return {body}; }}")
     return out

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 from ...diagnostics import FfpipeError
 from ...ir.nodes import TRUE, Assign, Comment, Const, Discard, If, Stmt
-from .expressions import XYZW, ExprPrinter
-from .syntax import strip_parens
+from .expressions import ExprPrinter
+from .syntax import XYZW, strip_parens
 
 INDENT = "    "
 

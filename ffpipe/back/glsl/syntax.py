@@ -3,6 +3,8 @@ outer pair is dropped where nothing binds looser (a statement's right-hand side,
 
 from __future__ import annotations
 
+XYZW = "xyzw"  # component names, by index
+
 
 def strip_parens(text: str) -> str:
     """`(a + b)` -> `a + b` when the outer parentheses enclose the whole text."""
