@@ -106,13 +106,18 @@ def test_compiled_pixel_shader_samplers_bind_by_name() -> None:
     assert p.samplers["Other"].state == SamplerState()
 
 
-def test_lowering_twice_gives_the_same_pass() -> None:
+@pytest.mark.parametrize("vertex", ["hlsl", None])  # a compiled vertex shader, the fixed-function one
+def test_lowering_twice_gives_the_same_pass(vertex: str | None) -> None:
     effect, p = make_pass({"Texture[0]": ParamRef("T0"), "ColorOp[0]": "MODULATE4X",
-                           "ColorArg2[0]": "TEXTURE | ALPHAREPLICATE", "TextureFactor": (1.0, 0.0, 0.0, 1.0)})
-    lower_pass(effect, p, Diagnostics())
-    first = (emit_pass(p), dict(p.constants), dict(p.samplers), p.render)
-    lower_pass(effect, p, Diagnostics())
-    assert (emit_pass(p), dict(p.constants), dict(p.samplers), p.render) == first
+                           "ColorArg2[0]": "TEXTURE | ALPHAREPLICATE", "TextureFactor": (1.0, 0.0, 0.0, 1.0)},
+                          vertex=vertex)
+
+    def lowered() -> tuple:
+        lower_pass(effect, p, Diagnostics())
+        glsl = emit_pass(p)  # the programs in full, not just their lengths
+        return glsl.vertex, glsl.fragment, dict(p.constants), dict(p.samplers), p.render
+
+    assert lowered() == lowered()
     assert p.fragment.name == "ffp_fragment"
 
 
