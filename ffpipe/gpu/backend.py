@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections import OrderedDict
 from typing import Any
 
 import numpy as np
@@ -10,7 +11,7 @@ import numpy as np
 from ..back.glsl import GlslPass, conventions, emit_pass
 from ..diagnostics import FfpipeError
 from ..frame import DrawPass, Frame, TextureImage, half_pixel_offset
-from ..ir.module import SamplerState
+from ..ir.module import Pass, SamplerState
 from . import render_state, textures
 from .context import get_context, get_gl
 from .mesh import MeshBuffers
@@ -19,6 +20,7 @@ from .samplers import SamplerCache
 
 TARGET = "glsl330"
 _TRIANGLES = 0x0004
+_GLSL_CACHE_SIZE = 256
 _UNBOUND_STATE = SamplerState()  # point, wrap: the 1x1 black texel whatever the coordinate
 
 
@@ -32,6 +34,21 @@ class _Runtime:
         self.samplers = SamplerCache(self.ctx, self.gl)
         self.unbound = textures.unbound_texture(self.ctx, self.gl)
         self._framebuffers: dict[tuple[int, int], Any] = {}
+        self._glsl: OrderedDict[tuple, tuple[Any, Any, GlslPass]] = OrderedDict()
+
+    def glsl_for(self, pass_: Pass) -> GlslPass:
+        """The pass's GLSL, emitted once per (vertex, fragment) program pair: lowered programs are not changed
+        after lowering. The key holds the emitter too, so a replaced `emit_pass` (tests do) emits afresh."""
+        key = (emit_pass, pass_.name, id(pass_.vertex), id(pass_.fragment))
+        hit = self._glsl.get(key)
+        if hit is not None and hit[0] is pass_.vertex and hit[1] is pass_.fragment:
+            self._glsl.move_to_end(key)
+            return hit[2]
+        glsl = emit_pass(pass_, TARGET)
+        self._glsl[key] = (pass_.vertex, pass_.fragment, glsl)  # holding the programs keeps their ids unique
+        if len(self._glsl) > _GLSL_CACHE_SIZE:
+            self._glsl.popitem(last=False)
+        return glsl
 
     def framebuffer(self, size: tuple[int, int]) -> Any:
         fbo = self._framebuffers.get(size)
@@ -101,7 +118,7 @@ class GpuBackend:
 
     def _draw(self, rt: _Runtime, fbo: Any, mesh: MeshBuffers, draw: DrawPass,
               half: tuple[np.float32, np.float32], uploaded: dict[int, Any]) -> None:
-        glsl = emit_pass(draw.pass_, TARGET)
+        glsl = rt.glsl_for(draw.pass_)
         program = rt.programs.get(glsl.vertex, glsl.fragment)
         _set_uniforms(program, glsl, draw, half, fbo.size)
         self._bind_samplers(rt, program, glsl, draw, uploaded)

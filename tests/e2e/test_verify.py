@@ -79,3 +79,14 @@ def test_verify_fails_when_the_interpreter_image_is_altered(monkeypatch):
                    api.RenderOptions(technique="ColorOnly", size=(128, 128), mesh="sphere"))[0]
     assert r.comparison.verdict == "fail"
     assert np.argwhere(r.comparison.over).tolist() == [[y, x] for y in range(60, 64) for x in range(60, 64)]
+
+
+def test_gl_pixel_centres_cost_no_exact_coverage_either():
+    # spec.md section 1: the D3D9 half-pixel move is an option; without it the back ends still agree exactly.
+    require_gl()
+    for mesh in ("torus", "quad"):
+        r = api.verify(load(effects_dir() / "velvet.fx"),
+                       api.RenderOptions(technique="SteelVelvet", size=(200, 120), mesh=mesh, pixel_center="gl"))[0]
+        assert r.comparison.verdict == "pass", (mesh, r.comparison.reasons)
+        assert r.comparison.coverage_mismatch["pixels"] == 0
+        assert r.meta["pixel_center"] == "gl"
