@@ -5,7 +5,6 @@ from __future__ import annotations
 import ffpipe.gpu.backend as gpu_backend
 from ffpipe import api
 from ffpipe.load import load_text
-
 from tests.environment import require_gl
 
 FX = """
