@@ -23,6 +23,14 @@ def test_render_state_defaults() -> None:
                                    color_write=0xF)
 
 
+def test_the_typed_states_own_defaults_agree_with_the_state_table() -> None:
+    # RenderState() and SamplerState() (ir/module.py) are built by hand in places (tests, conform); their
+    # field defaults must be the ones lowering an empty pass derives from ffp/states.py.
+    _, p, _ = lower({"Texture[0]": ParamRef("T0"), "ColorOp[0]": "SELECTARG1", "ColorArg1[0]": "TEXTURE"})
+    assert p.render == RenderState()
+    assert p.samplers["ffp_stage0"].state == SamplerState()
+
+
 def test_render_states_convert_to_typed_fields() -> None:
     _, p, _ = lower({"CullMode": "NONE", "ZEnable": "FALSE", "ZWriteEnable": False, "ZFunc": "LESS",
                      "AlphaBlendEnable": True, "SrcBlend": "SRCALPHA", "DestBlend": "INVSRCALPHA",
