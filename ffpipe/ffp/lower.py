@@ -46,8 +46,9 @@ def _warn_vertex_shader_states(states: PassStates, stages: list[Stage]) -> None:
     """Fixed-function vertex states a vertex shader makes D3D9 ignore (coordinate generation,
     TextureTransform), and table fog, which D3D9 still computes per pixel but ffpipe does not."""
     if states.boolean("FogEnable") and states.integer("FogTableMode"):
-        states.diagnostics.warn("FogTableMode (pixel fog) with a vertex shader is not emulated by ffpipe; the "
-                                "fog factor is the vertex program's FOG output", states.span("FogTableMode"))
+        states.diagnostics.warn("FogTableMode (pixel fog) with a vertex shader is not emulated by ffpipe; where "
+                                "fog applies, its factor is the vertex program's FOG output",
+                                states.span("FogTableMode"))
     for st in stages:
         if not st.samples:
             continue
