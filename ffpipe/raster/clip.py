@@ -2,9 +2,10 @@
 with `to_gl_depth` first, which is the D3D volume 0 <= z <= w), vectorised over triangles.
 
 Sutherland-Hodgman in the order and float32 arithmetic of Mesa's draw module (what llvmpipe runs): planes
-right, left, top, bottom, near, far, each applied only to polygons with a vertex outside it; a new vertex is
-interpolated, with every varying, from the end of the cut edge nearer the plane (ties: the inside end). That
-choice matters: always starting from the inside vertex (spec.md's wording) missed pixels on llvmpipe.
+right, left, top, bottom, near, far, each applied only to polygons whose triangle had a vertex outside it
+(Mesa tests the original outcodes, not the clipped polygon's); a new vertex is interpolated, with every
+varying, from the end of the cut edge nearer the plane (ties: the inside end). That choice matters: always
+starting from the inside vertex (spec.md's wording) missed pixels on llvmpipe.
 The clipped polygon is fan-triangulated. Output triangles keep primitive order, and reuse the original vertices
 where a polygon keeps them (llvmpipe projects those differently from the vertices the clipper makes, see
 setup.viewport).
@@ -76,8 +77,7 @@ def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int) -> tuple[np.nda
     # The new vertex on edge (a = this vertex, b = next vertex).
     b = np.take_along_axis(poly, nxt[:, :, None], axis=1)
     denom = d_next - d
-    going_out = inside
-    from_a = np.where(going_out, ~(-d_next < d), -d < d_next)  # start from a when a is nearer the plane
+    from_a = np.where(inside, ~(-d_next < d), -d < d_next)  # start from a when a is nearer the plane
     near = np.where(from_a[:, :, None], poly, b)
     far = np.where(from_a[:, :, None], b, poly)
     with np.errstate(divide="ignore", invalid="ignore"):

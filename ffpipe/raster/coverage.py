@@ -40,6 +40,11 @@ class Quads:
         return int(self.tri.size)
 
 
+def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
+    """GL window pixel coordinates of every invocation, 4 per quad in quad order, (4Q,) each."""
+    return ((quads.x[:, None] + QUAD_DX).reshape(-1), (quads.y[:, None] + QUAD_DY).reshape(-1))
+
+
 def _edges(fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per triangle and edge: start point, direction (xd, yd) and the tie bias (0 on owning edges, else -1)."""
     a = fixed
@@ -167,8 +172,7 @@ def _empty() -> Quads:
 def coverage_counts(quads: Quads, width: int, height: int) -> np.ndarray:
     """How many triangles cover each pixel (H, W), GL window rows (row 0 = bottom); for tests and reports."""
     counts = np.zeros(height * width, dtype=np.int64)
-    xs = quads.x[:, None] + np.array([0, 1, 0, 1])[None, :]
-    ys = quads.y[:, None] + np.array([0, 0, 1, 1])[None, :]
-    sel = quads.mask
+    xs, ys = quad_pixels(quads)
+    sel = quads.mask.reshape(-1)
     np.add.at(counts, ys[sel] * width + xs[sel], 1)
     return counts.reshape(height, width)

@@ -14,16 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .coverage import QUAD_DX, QUAD_DY, Quads
 from .setup import Setup
 
 F64 = np.float64
-__all__ = ["QUAD_DX", "QUAD_DY", "Planes", "barycentrics", "interpolate", "interpolate_at", "planes", "quad_pixels"]
-
-
-def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
-    """GL window pixel coordinates of every invocation, 4 per quad in quad order, (4Q,) each."""
-    return ((quads.x[:, None] + QUAD_DX).reshape(-1), (quads.y[:, None] + QUAD_DY).reshape(-1))
 
 
 @dataclass
@@ -75,11 +68,6 @@ def _weights(p: Planes, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> tupl
     return (1.0 - b1) - b2, b1, b2
 
 
-def barycentrics(setup: Setup, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-    """Screen-space weights (N, 3) of the triangle's vertices at pixel centres (px + 0.5, py + 0.5)."""
-    return np.stack(_weights(planes(setup), tri, px, py), axis=1)
-
-
 def interpolate_at(p: Planes, tri: np.ndarray, px: np.ndarray,
                    py: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Depth (N,) float32 and perspective-correct varyings (N, K) float32 for invocations of triangles `tri`.
@@ -104,12 +92,3 @@ def interpolate_at(p: Planes, tri: np.ndarray, px: np.ndarray,
         values[:, k] = channel
     return depth, values
 
-
-def interpolate(setup: Setup, tri: np.ndarray, px: np.ndarray, py: np.ndarray,
-                varyings: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Depth (N,) float32 and perspective-correct varyings (N, K) float32 for invocations of triangles `tri`.
-
-    `varyings` is the vertex pool's (P, K) attribute table indexed by `setup.vertices`. (A pipeline drawing
-    in chunks sets up `planes` once and calls `interpolate_at`.)
-    """
-    return interpolate_at(planes(setup, varyings), tri, px, py)

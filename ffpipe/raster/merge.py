@@ -34,7 +34,7 @@ DEPTH_TESTS: dict[int, Callable[[np.ndarray, np.ndarray], np.ndarray]] = {
 class Target:
     """One RGBA8 colour buffer and a float32 depth buffer, rows in GL order (row 0 = bottom)."""
 
-    def __init__(self, width: int, height: int, clear_color: tuple[float, float, float, float]):
+    def __init__(self, width: int, height: int, clear_color: tuple[float, float, float, float]) -> None:
         self.width, self.height = width, height
         clear = np.rint(np.clip(np.asarray(clear_color, dtype=F32), 0, 1) * F32(255)).astype(np.uint8)
         self.color = np.tile(clear, (height * width, 1))
@@ -45,38 +45,46 @@ class Target:
         return self.color.reshape(self.height, self.width, 4)[::-1].copy()
 
 
+_ONE = F32(1.0)
+
+
+def _alpha(a: np.ndarray) -> np.ndarray:
+    """An (F, 1) alpha column as an (F, 4) factor."""
+    return np.repeat(a, 4, axis=1)
+
+
+def _src_alpha_saturate(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    f = np.minimum(src[:, 3:4], _ONE - dst[:, 3:4])
+    return np.concatenate([np.repeat(f, 3, axis=1), np.ones_like(f)], axis=1)
+
+
+# D3D blend factor -> (src, dst, constant) -> (F, 4) (or broadcastable) float32. BOTHSRCALPHA and
+# BOTHINVSRCALPHA read as SRCALPHA and INVSRCALPHA here; `blend` sets the destination factor they imply.
+BLEND_FACTORS: dict[int, Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]] = {
+    BLEND["ZERO"]: lambda src, dst, k: np.zeros((1, 4), dtype=F32),
+    BLEND["ONE"]: lambda src, dst, k: np.ones((1, 4), dtype=F32),
+    BLEND["SRCCOLOR"]: lambda src, dst, k: src,
+    BLEND["INVSRCCOLOR"]: lambda src, dst, k: _ONE - src,
+    BLEND["SRCALPHA"]: lambda src, dst, k: _alpha(src[:, 3:4]),
+    BLEND["BOTHSRCALPHA"]: lambda src, dst, k: _alpha(src[:, 3:4]),
+    BLEND["INVSRCALPHA"]: lambda src, dst, k: _alpha(_ONE - src[:, 3:4]),
+    BLEND["BOTHINVSRCALPHA"]: lambda src, dst, k: _alpha(_ONE - src[:, 3:4]),
+    BLEND["DESTALPHA"]: lambda src, dst, k: _alpha(dst[:, 3:4]),
+    BLEND["INVDESTALPHA"]: lambda src, dst, k: _alpha(_ONE - dst[:, 3:4]),
+    BLEND["DESTCOLOR"]: lambda src, dst, k: dst,
+    BLEND["INVDESTCOLOR"]: lambda src, dst, k: _ONE - dst,
+    BLEND["SRCALPHASAT"]: lambda src, dst, k: _src_alpha_saturate(src, dst),
+    BLEND["BLENDFACTOR"]: lambda src, dst, k: k[None, :],
+    BLEND["INVBLENDFACTOR"]: lambda src, dst, k: (_ONE - k)[None, :],
+}
+
+
 def _factor(kind: int, src: np.ndarray, dst: np.ndarray, constant: np.ndarray) -> np.ndarray:
     """A D3D blend factor as (F, 4) (or broadcastable) float32."""
-    one = F32(1.0)
-    sa, da = src[:, 3:4], dst[:, 3:4]
-    if kind == BLEND["ZERO"]:
-        return np.zeros((1, 4), dtype=F32)
-    if kind == BLEND["ONE"]:
-        return np.ones((1, 4), dtype=F32)
-    if kind == BLEND["SRCCOLOR"]:
-        return src
-    if kind == BLEND["INVSRCCOLOR"]:
-        return one - src
-    if kind in (BLEND["SRCALPHA"], BLEND["BOTHSRCALPHA"]):
-        return np.repeat(sa, 4, axis=1)
-    if kind in (BLEND["INVSRCALPHA"], BLEND["BOTHINVSRCALPHA"]):
-        return np.repeat(one - sa, 4, axis=1)
-    if kind == BLEND["DESTALPHA"]:
-        return np.repeat(da, 4, axis=1)
-    if kind == BLEND["INVDESTALPHA"]:
-        return np.repeat(one - da, 4, axis=1)
-    if kind == BLEND["DESTCOLOR"]:
-        return dst
-    if kind == BLEND["INVDESTCOLOR"]:
-        return one - dst
-    if kind == BLEND["SRCALPHASAT"]:
-        f = np.minimum(sa, one - da)
-        return np.concatenate([np.repeat(f, 3, axis=1), np.ones_like(f)], axis=1)
-    if kind == BLEND["BLENDFACTOR"]:
-        return constant[None, :]
-    if kind == BLEND["INVBLENDFACTOR"]:
-        return (one - constant)[None, :]
-    raise ValueError(f"unknown blend factor {kind}")
+    fn = BLEND_FACTORS.get(kind)
+    if fn is None:
+        raise ValueError(f"unknown blend factor {kind}")
+    return fn(src, dst, constant)
 
 
 def blend(src: np.ndarray, dst: np.ndarray, state: RenderState) -> np.ndarray:

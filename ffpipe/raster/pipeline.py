@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
@@ -21,8 +20,8 @@ from ..frame import DrawPass, Frame, half_pixel_offset
 from ..ir import nodes as ir
 from ..ir.module import Pass
 from .clip import Clipped, clip_triangles, to_gl_depth
-from .coverage import Quads, rasterize
-from .interpolate import QUAD_DX, QUAD_DY, Planes, interpolate_at, planes, quad_pixels
+from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels, rasterize
+from .interpolate import Planes, interpolate_at, planes
 from .merge import Target, merge
 from .sampler import bound_sampler, make_sample_fn, sample_fn
 from .setup import Setup, setup_triangles
@@ -34,11 +33,8 @@ T = TypeVar("T")
 FRAGMENT_CHUNK_QUADS = 4096
 
 
-@dataclass
-class _Layout:
-    """Where each interpolated semantic lives in the varying table."""
-
-    fields: list[tuple[str, int, tuple[int, ...]]]  # semantic, first column, shape
+# Where each interpolated semantic lives in the varying table: (semantic, first column, shape) per field.
+_Layout = list[tuple[str, int, tuple[int, ...]]]
 
 
 def _varying_table(outputs: dict[str, np.ndarray], wanted: list[ir.Var]) -> tuple[np.ndarray, _Layout]:
@@ -55,7 +51,7 @@ def _varying_table(outputs: dict[str, np.ndarray], wanted: list[ir.Var]) -> tupl
         fields.append((sem, col, shape))
         col += value.shape[1]
     table = np.concatenate(columns, axis=1) if columns else np.zeros((n, 0), dtype=F32)
-    return table, _Layout(fields)
+    return table, fields
 
 
 def _rgba(color: np.ndarray | None, n: int) -> np.ndarray:
@@ -136,7 +132,7 @@ def _vertex_stage(frame: Frame, draw: DrawPass) -> tuple[np.ndarray, np.ndarray,
     res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=geometry.vertex_count)
     if "POSITION0" not in res.outputs:
         raise UsageError(f"vertex program of pass '{pass_.name}' writes no POSITION")
-    pos = res.outputs["POSITION0"].astype(F32).copy()
+    pos = res.outputs["POSITION0"].astype(F32)  # a copy: the offset is added in place
     ox, oy = half_pixel_offset(frame)
     pos[:, 0] = pos[:, 0] + ox * pos[:, 3]
     pos[:, 1] = pos[:, 1] + oy * pos[:, 3]
@@ -172,7 +168,7 @@ def _fragment_inputs(frame: Frame, tables: Planes, layout: _Layout, part: Quads,
     tri, px, py, covered = _invocations(part, helpers)
     depth, values = interpolate_at(tables, tri, px, py)
     inputs = {sem: values[:, col:col + (int(np.prod(shape)) if shape else 1)].reshape((-1, *shape))
-              for sem, col, shape in layout.fields}
+              for sem, col, shape in layout}
     if reads_vpos:
         inputs["VPOS0"] = np.stack([px, frame.height - 1 - py], axis=1).astype(F32)  # D3D pixel (x, y down)
     return tri, px, py, depth, inputs, covered

@@ -2,17 +2,18 @@
 
 Texels are byte/255 in float32; (u, v) = (0, 0) is the top-left of the stored image and texel centres sit at
 (i + 0.5) / N. The level of detail comes from screen-space derivatives taken per 2x2 quad the way llvmpipe
-takes them (coarse: top-right minus top-left, bottom-left minus top-left), so fragment invocations must come
-in quad order (4 consecutive invocations per quad, layout of interpolate.QUAD_DX/QUAD_DY).
+takes them (coarse: pixel (x+1, y) minus pixel (x, y), and pixel (x, y+1) minus pixel (x, y), in GL window
+coordinates from the quad's even origin (x, y)), so fragment invocations must come in quad order
+(4 consecutive invocations per quad, layout of coverage.QUAD_DX/QUAD_DY).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from functools import cached_property
 
 import numpy as np
 
+from ..back.numpy import SampleFn
 from ..ffp.states import ENUMS
 from ..frame import BoundSampler, TextureImage
 from ..ir.module import SamplerState
@@ -21,8 +22,6 @@ F32 = np.float32
 TEXF = ENUMS["TEXF"]
 TADDRESS = ENUMS["TADDRESS"]
 UNBOUND = np.array([0.0, 0.0, 0.0, 1.0], dtype=F32)
-
-SampleFn = Callable[[np.ndarray, str], np.ndarray]
 
 
 def build_mips(level0: np.ndarray) -> list[np.ndarray]:
@@ -110,7 +109,6 @@ class Sampler:
 
     def __init__(self, image: TextureImage | None, state: SamplerState):
         self.state = state
-        self.image = image
         self.levels = [_Level(lv) for lv in image.levels] if image is not None else []
         self.border = np.asarray(state.border_color, dtype=F32)
 

@@ -39,8 +39,9 @@ class Setup:
 
 
 def viewport(positions: np.ndarray, width: int, height: int,
-             fused: np.ndarray | bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """GL clip space -> window x, y and depth in [0, 1], in float32 rounded as llvmpipe rounds them.
+             fused: np.ndarray | bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """GL clip space -> window x, y, depth in [0, 1] and the 1/w they divide by, float32 rounded as llvmpipe
+    rounds them.
 
     `xw = (x * (1/w)) * W/2 + W/2` (depth: `(z * (1/w)) * 0.5 + 0.5`). llvmpipe's vertex stage does the last
     multiply-add fused (one rounding, emulated here in float64); the clipper's C code computes the vertices it
@@ -55,7 +56,7 @@ def viewport(positions: np.ndarray, width: int, height: int,
             v = p[:, axis] * oow
             single = (v.astype(np.float64) * float(h) + float(h)).astype(F32)
             out.append(np.where(fused, single, v * h + h))
-    return out[0], out[1], out[2]
+    return out[0], out[1], out[2], oow
 
 
 def snap(window: np.ndarray) -> np.ndarray:
@@ -71,9 +72,7 @@ def setup_triangles(positions: np.ndarray, triangles: np.ndarray, prims: np.ndar
 
     Vertices from index `first_new` on were made by the clipper (projected with two roundings)."""
     fused = True if first_new is None else np.arange(positions.shape[0]) < first_new
-    xw, yw, zn = viewport(positions, width, height, fused)
-    with np.errstate(divide="ignore"):
-        inv_w = F32(1.0) / positions[:, 3].astype(F32)
+    xw, yw, zn, inv_w = viewport(positions, width, height, fused)
     fx, fy = snap(xw), snap(yw)
     tri = np.asarray(triangles, dtype=np.int64)
     X, Y = fx[tri], fy[tri]  # (T, 3)

@@ -4,15 +4,26 @@ from __future__ import annotations
 
 import numpy as np
 
-from ffpipe.frame import BoundSampler, DrawPass, Frame, Geometry
+from ffpipe.ffp.states import ENUMS
+from ffpipe.frame import BoundSampler, DrawPass, Frame, Geometry, TextureImage
 from ffpipe.ir import nodes as ir
 from ffpipe.ir.module import Pass, RenderState
 from ffpipe.ir.types import FLOAT2, FLOAT4, SAMPLER2D, Type
 from ffpipe.raster.clip import clip_triangles, to_gl_depth
-from ffpipe.raster.coverage import Quads, coverage_counts, rasterize
+from ffpipe.raster.coverage import Quads, coverage_counts, quad_pixels, rasterize
 from ffpipe.raster.setup import CULL_NONE, setup_triangles
 
-NO_CULL = RenderState(cull_mode=1)
+NO_CULL = RenderState(cull_mode=ENUMS["CULL"]["NONE"])
+
+
+def solid_mips(size: int) -> TextureImage:
+    """A square mip chain of solid levels, size x size down to 1x1: level k has red = 10 * (k + 1)."""
+    levels, n, k = [], size, 0
+    while n >= 1:
+        levels.append(np.tile(np.array([10 * (k + 1), 0, 0, 255], np.uint8), (n, n, 1)))
+        n //= 2
+        k += 1
+    return TextureImage(levels)
 
 
 def passthrough_vertex(varyings: dict[str, Type]) -> ir.Program:
@@ -96,8 +107,8 @@ def per_triangle_masks(positions, triangles, size) -> np.ndarray:
     q, prims = quads_of(positions, triangles, size)
     t = np.asarray(triangles).reshape(-1, 3).shape[0]
     masks = np.zeros((t, size[1], size[0]), dtype=bool)
-    xs = q.x[:, None] + np.array([0, 1, 0, 1])
-    ys = q.y[:, None] + np.array([0, 0, 1, 1])
-    owner = np.broadcast_to(prims[q.tri][:, None], xs.shape)
-    masks[owner[q.mask], ys[q.mask], xs[q.mask]] = True
+    xs, ys = quad_pixels(q)
+    owner = np.repeat(prims[q.tri], 4)
+    covered = q.mask.reshape(-1)
+    masks[owner[covered], ys[covered], xs[covered]] = True
     return masks

@@ -4,15 +4,17 @@ texture LOD through quads."""
 from __future__ import annotations
 
 import numpy as np
-from raster_kit import draw_pass, frame, passthrough_vertex, texture_fragment, window_to_clip
+from raster_kit import NO_CULL, draw_pass, frame, solid_mips, texture_fragment, window_to_clip
 
+from ffpipe.ffp.states import ENUMS
 from ffpipe.frame import BoundSampler, TextureImage
 from ffpipe.ir import nodes as ir
 from ffpipe.ir.module import RenderState, SamplerState
-from ffpipe.ir.types import BOOL, FLOAT, FLOAT2, FLOAT4, Type
+from ffpipe.ir.types import BOOL, FLOAT, FLOAT2, FLOAT4
 from ffpipe.raster import InterpBackend
 
-CMP = {"LESS": 2, "EQUAL": 3, "LESSEQUAL": 4, "GREATER": 5, "ALWAYS": 8}
+CMP, BLEND, BLENDOP = ENUMS["CMP"], ENUMS["BLEND"], ENUMS["BLENDOP"]
+POINT, CLAMP = ENUMS["TEXF"]["POINT"], ENUMS["TADDRESS"]["CLAMP"]
 RED, GREEN = (1.0, 0.0, 0.0, 1.0), (0.0, 1.0, 0.0, 1.0)
 
 
@@ -68,7 +70,7 @@ def test_checker_on_a_receding_quad_is_perspective_correct():
     # (x, y, w) = (2u - 1, 4 - 5v, 4 - 3v).
     pos = [[-1, -1, 0.5, 1], [1, -1, 0.5, 1], [1, 4, 2.0, 4], [-1, 4, 2.0, 4]]
     uv = [[0, 1], [1, 1], [1, 0], [0, 0]]
-    state = SamplerState(min_filter=1, mag_filter=1, address_u=3, address_v=3)
+    state = SamplerState(min_filter=POINT, mag_filter=POINT, address_u=CLAMP, address_v=CLAMP)
     f = frame(pos, [0, 1, 2, 0, 2, 3], size=(w, h), attributes={"TEXCOORD0": uv}, fragment=texture_fragment(),
               samplers={"tex": BoundSampler(_checker(n), state)}, clear=(0, 0, 1, 1))
     img = render(f)
@@ -116,7 +118,7 @@ def _two_triangles(z_first, z_second, render_state, size=(8, 8)):
 
 
 def rs(**kw):
-    return RenderState(cull_mode=1, **kw)
+    return RenderState(cull_mode=NO_CULL.cull_mode, **kw)
 
 
 def test_nearer_fragment_wins_in_either_order_with_lessequal():
@@ -129,8 +131,8 @@ def test_equal_depth_later_primitive_wins_with_lessequal_and_loses_with_less():
     assert tuple(_two_triangles(0.5, 0.5, rs(z_func=CMP["LESS"]))[:2]) == (255, 0)
 
 
-def test_greater_keeps_the_farther_fragment():
-    # Depth is cleared to 1.0, so with GREATER nothing in [0, 1) passes at all; EQUAL likewise.
+def test_greater_passes_nothing_against_the_cleared_depth_and_always_passes_everything():
+    # Depth is cleared to 1.0, so with GREATER nothing in [0, 1) passes at all; with ALWAYS the later wins.
     assert tuple(_two_triangles(0.2, 0.7, rs(z_func=CMP["GREATER"]))[:3]) == (0, 0, 0)
     assert tuple(_two_triangles(0.2, 0.7, rs(z_func=CMP["ALWAYS"]))[:2]) == (0, 255)
 
@@ -144,7 +146,7 @@ def _two_passes(second_func):
     size = (8, 8)
     pos = window_to_clip([(0, 0), (8, 0), (0, 8)], size, z=0.37)
     first = draw_pass(rs())
-    second = draw_pass(rs(z_func=second_func, alpha_blend=True, src_blend=2, dest_blend=2))  # ONE, ONE
+    second = draw_pass(rs(z_func=second_func, alpha_blend=True, src_blend=BLEND["ONE"], dest_blend=BLEND["ONE"]))
     f = frame(pos, [0, 1, 2], size=size, attributes={"COLOR0": [(0.5, 0, 0, 0.5)] * 3}, passes=[first, second])
     img = render(f)
     assert tuple(img[0, 7]) == (0, 0, 0, 255)  # outside the triangle: clear colour
@@ -172,20 +174,23 @@ def _blend(render_state, src=(1.0, 0.0, 0.0, 0.3), clear=(0.2, 0.4, 0.6, 1.0)):
 def test_src_alpha_blend_against_the_stored_bytes():
     # dst = (51, 102, 153, 255)/255 = (0.2, 0.4, 0.6, 1); out = 0.3*src + 0.7*dst:
     # R 0.3 + 0.14 = 0.44 -> 112.2; G 0.28 -> 71.4; B 0.42 -> 107.1; A 0.09 + 0.7 = 0.79 -> 201.45
-    assert _blend(rs(alpha_blend=True, src_blend=5, dest_blend=6)) == (112, 71, 107, 201)
+    assert _blend(rs(alpha_blend=True, src_blend=BLEND["SRCALPHA"], dest_blend=BLEND["INVSRCALPHA"])) == \
+        (112, 71, 107, 201)
 
 
 def test_blend_ops_subtract_and_max():
     # ONE, ONE with REVSUBTRACT: dst - src = (0.2 - 1, 0.4, 0.6, 1 - 0.25) -> (0, 102, 153, 191.25)
-    state = rs(alpha_blend=True, src_blend=2, dest_blend=2, blend_op=3)
+    state = rs(alpha_blend=True, src_blend=BLEND["ONE"], dest_blend=BLEND["ONE"], blend_op=BLENDOP["REVSUBTRACT"])
     assert _blend(state, src=(1.0, 0.0, 0.0, 0.25)) == (0, 102, 153, 191)
     # MAX ignores factors: (1, 0.4, 0.6, 1)
-    assert _blend(rs(alpha_blend=True, src_blend=1, dest_blend=1, blend_op=5)) == (255, 102, 153, 255)
+    state = rs(alpha_blend=True, src_blend=BLEND["ZERO"], dest_blend=BLEND["ZERO"], blend_op=BLENDOP["MAX"])
+    assert _blend(state) == (255, 102, 153, 255)
 
 
 def test_blend_factor_constant():
     # BLENDFACTOR (0.5, 0.5, 0.5, 0.5) for src, ZERO for dst: 0.5 * (1, 0, 0, 0.3) -> (127.5 -> 128, 0, 0, 38.25)
-    state = rs(alpha_blend=True, src_blend=14, dest_blend=1, blend_factor=(0.5, 0.5, 0.5, 0.5))
+    state = rs(alpha_blend=True, src_blend=BLEND["BLENDFACTOR"], dest_blend=BLEND["ZERO"],
+               blend_factor=(0.5, 0.5, 0.5, 0.5))
     assert _blend(state) == (128, 0, 0, 38)
 
 
@@ -214,25 +219,15 @@ def test_discarded_fragments_leave_the_target_untouched():
 # ----------------------------------------------------------------- level of detail through quads
 
 
-def _mip_image(size: int) -> TextureImage:
-    """Levels of distinct solid colours: level k has red = 10 * (k + 1)."""
-    levels, n, k = [], size, 0
-    while n >= 1:
-        levels.append(np.tile(np.array([10 * (k + 1), 0, 0, 255], np.uint8), (n, n, 1)))
-        n //= 2
-        k += 1
-    return TextureImage(levels)
-
-
 def _lod_frame(tri_window, bias=0.0, uv_scale=4.0):
     size = (16, 16)
     pts = [(0, 0), (16, 0), (16, 16), (0, 16)] if tri_window is None else tri_window
     pos = window_to_clip(pts, size)
     uvs = np.asarray(pts, dtype=np.float32) / 16 * uv_scale  # du/dx = uv_scale / 16 per pixel
     idx = [0, 1, 2, 0, 2, 3] if tri_window is None else [0, 1, 2]
-    state = SamplerState(min_filter=1, mag_filter=1, mip_filter=1, mip_lod_bias=bias)
+    state = SamplerState(min_filter=POINT, mag_filter=POINT, mip_filter=POINT, mip_lod_bias=bias)
     return frame(pos, idx, size=size, attributes={"TEXCOORD0": uvs}, fragment=texture_fragment(),
-                 samplers={"tex": BoundSampler(_mip_image(64), state)})
+                 samplers={"tex": BoundSampler(solid_mips(64), state)})
 
 
 def test_mip_level_follows_screen_derivatives():
@@ -252,7 +247,8 @@ def test_helper_pixels_give_derivatives_to_a_triangle_covering_one_pixel_of_a_qu
 def test_timings_name_each_stage():
     b = InterpBackend()
     b.render(_lod_frame(None))
-    assert {"vertex", "raster", "fragment"} <= set(b.timings) and all(v >= 0 for v in b.timings.values())
+    assert set(b.timings) == {"vertex", "raster", "fragment", "merge"}
+    assert all(v > 0 for v in b.timings.values())  # every stage ran on this frame
 
 
 def test_vertex_stage_outputs_reach_the_fragment_stage_by_semantic():
@@ -271,7 +267,6 @@ def test_vertex_stage_outputs_reach_the_fragment_stage_by_semantic():
     img = render(frame(pos, [0, 1, 2], size=size, attributes={"COLOR0": [(1, 0, 0, 1)] * 3}, vertex=vs,
                        fragment=fs))
     assert tuple(img[3, 0]) == (0, 0, 255, 255)
-    assert passthrough_vertex({"COLOR0": Type("float", (4,))}).outputs[1].semantic == "COLOR0"
 
 
 def test_clipping_at_the_near_plane_keeps_interpolated_values():

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from raster_kit import solid_mips
 
+from ffpipe.ffp.states import ENUMS
 from ffpipe.frame import BoundSampler, TextureImage
 from ffpipe.ir.module import SamplerState
 from ffpipe.raster.sampler import Sampler, build_mips, fast_log2, make_sample_fn
 
-WRAP, MIRROR, CLAMP, BORDER, MIRRORONCE = 1, 2, 3, 4, 5
-POINT, LINEAR = 1, 2
+TADDRESS, TEXF = ENUMS["TADDRESS"], ENUMS["TEXF"]
+WRAP, MIRROR, CLAMP, BORDER, MIRRORONCE = (TADDRESS[k] for k in ("WRAP", "MIRROR", "CLAMP", "BORDER", "MIRRORONCE"))
+NONE, POINT, LINEAR = TEXF["NONE"], TEXF["POINT"], TEXF["LINEAR"]
 BORDER_COLOR = (0.0, 0.0, 1.0, 0.5)
 
 # A 4x1 texture: texel i has red = 10 * (i + 1) (10, 20, 30, 40); green marks row, alpha 255.
@@ -98,16 +101,6 @@ def test_unbound_sampler_reads_opaque_black():
 # ----------------------------------------------------------------- mipmaps
 
 
-def _levels(size=16):
-    """Solid levels: level k has red = 10 * (k + 1)."""
-    out, n, k = [], size, 0
-    while n >= 1:
-        out.append(np.tile(np.array([10 * (k + 1), 0, 0, 255], np.uint8), (n, n, 1)))
-        n //= 2
-        k += 1
-    return TextureImage(out)
-
-
 def _quad_coords(step_texels, size=16):
     """One 2x2 quad whose uv steps `step_texels` texels per pixel in x and half that in y."""
     d = step_texels / size
@@ -115,7 +108,7 @@ def _quad_coords(step_texels, size=16):
 
 
 def mip_red(step, mip=POINT, mode="plain", w=0.0, **state):
-    fn = make_sample_fn(BoundSampler(_levels(), SamplerState(mip_filter=mip, **state)), quads=True)
+    fn = make_sample_fn(BoundSampler(solid_mips(16), SamplerState(mip_filter=mip, **state)), quads=True)
     coords = _quad_coords(step)
     if mode != "plain":
         coords = np.column_stack([coords, np.zeros(4), np.full(4, w)]).astype(np.float32)
@@ -153,7 +146,7 @@ def test_lod_bias_state_bias_mode_and_explicit_lod():
 
 def test_max_mip_level_and_no_mip_filter():
     assert mip_red(1.0, max_mip_level=2) == [30] * 4   # the largest level allowed is 2
-    assert mip_red(16.0, mip=0) == [10] * 4              # MipFilter NONE: level 0 whatever the footprint
+    assert mip_red(16.0, mip=NONE) == [10] * 4              # MipFilter NONE: level 0 whatever the footprint
 
 
 def test_min_and_mag_filters_switch_on_lambda():

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -17,7 +17,7 @@ from ...diagnostics import UsageError
 from ...ir import nodes as ir
 from ...ir.types import Type
 from .intrinsics import INTRINSIC_IMPLS
-from .values import align, cast, dtype_of, materialise
+from .values import align, cast, dtype_of, materialise, rank_of
 
 SampleFn = Callable[[np.ndarray, str], np.ndarray]
 
@@ -30,16 +30,10 @@ class Context:
     vals: dict[ir.Var, np.ndarray]
     samplers: dict[str, SampleFn]
     killed: np.ndarray | None = None
-    discards: bool = False
-    extra: dict[str, object] = field(default_factory=dict)
 
 
 ExprFn = Callable[[Context], np.ndarray]
 StmtFn = Callable[[Context, "np.ndarray | None"], None]
-
-
-def _rank(t: Type) -> int:
-    return len(t.shape)
 
 
 def compile_expr(e: ir.Expr) -> ExprFn:
@@ -64,8 +58,8 @@ def _ref(e: ir.Ref) -> ExprFn:
 def _swizzle(e: ir.Swizzle) -> ExprFn:
     base = compile_expr(e.base)
     comps = list(e.comps)
-    scalar_base = _rank(e.base.type) == 0
-    scalar_result = _rank(e.type) == 0
+    scalar_base = rank_of(e.base.type) == 0
+    scalar_result = rank_of(e.type) == 0
     if scalar_base:
         if scalar_result:
             return base
@@ -80,7 +74,7 @@ def _swizzle(e: ir.Swizzle) -> ExprFn:
 def _index(e: ir.Index) -> ExprFn:
     base = compile_expr(e.base)
     i = e.index
-    if _rank(e.base.type) == 0:
+    if rank_of(e.base.type) == 0:
         return base
     return lambda ctx: base(ctx)[:, i]
 
@@ -119,8 +113,8 @@ def _operand_base(op: str, lt: Type, rt: Type, result: Type) -> str:
 def _binary(e: ir.Binary) -> ExprFn:
     left, right = compile_expr(e.left), compile_expr(e.right)
     lt, rt = e.left.type, e.right.type
-    rank = max(_rank(lt), _rank(rt))
-    lr, rr = _rank(lt), _rank(rt)
+    lr, rr = rank_of(lt), rank_of(rt)
+    rank = max(lr, rr)
     base = _operand_base(e.op, lt, rt, e.type)
     fn = _int_divide if (e.op == "/" and base == "int") else _ARITH[e.op]
     out_base = e.type.base
@@ -175,13 +169,13 @@ def convert_value(x: np.ndarray, src: Type, dst: Type) -> np.ndarray:
     """HLSL conversion: scalar splat, vector prefix, matrix upper-left block, then the base change."""
     if src.shape != dst.shape:
         b = x.shape[0]
-        if _rank(src) == 0:
-            x = np.broadcast_to(align(x, 0, _rank(dst)), (b, *dst.shape))
-        elif _rank(dst) == 0:
+        if rank_of(src) == 0:
+            x = np.broadcast_to(align(x, 0, rank_of(dst)), (b, *dst.shape))
+        elif rank_of(dst) == 0:
             x = x.reshape(b, -1)[:, 0]
-        elif _rank(src) == 1 and _rank(dst) == 1:
+        elif rank_of(src) == 1 and rank_of(dst) == 1:
             x = x[:, : dst.shape[0]]
-        elif _rank(src) == 2 and _rank(dst) == 2:
+        elif rank_of(src) == 2 and rank_of(dst) == 2:
             x = x[:, : dst.shape[0], : dst.shape[1]]
         else:  # vector <-> matrix: row-major components, prefix
             x = x.reshape(b, -1)[:, : dst.size].reshape((b, *dst.shape))
@@ -196,8 +190,8 @@ def _convert(e: ir.Convert) -> ExprFn:
 
 def _select(e: ir.Select) -> ExprFn:
     cond, a, b = compile_expr(e.cond), compile_expr(e.if_true), compile_expr(e.if_false)
-    rank = _rank(e.type)
-    cr, ar, br = _rank(e.cond.type), _rank(e.if_true.type), _rank(e.if_false.type)
+    rank = rank_of(e.type)
+    cr, ar, br = rank_of(e.cond.type), rank_of(e.if_true.type), rank_of(e.if_false.type)
     base = e.type.base
 
     def run(ctx: Context) -> np.ndarray:
@@ -241,7 +235,7 @@ def _assign(s: ir.Assign) -> StmtFn:
     value = compile_expr(s.value)
     target = s.target
     t = target.type
-    vrank = _rank(s.value.type)
+    vrank = rank_of(s.value.type)
     base = t.base
     comps = list(s.mask) if s.mask is not None else None
 
@@ -249,8 +243,8 @@ def _assign(s: ir.Assign) -> StmtFn:
         v = cast(value(ctx), base)
         old = ctx.vals[target]
         if comps is None:
-            if vrank < _rank(t):
-                v = align(v, vrank, _rank(t))
+            if vrank < rank_of(t):
+                v = align(v, vrank, rank_of(t))
             new = np.broadcast_to(v, (v.shape[0], *t.shape))
             if mask is not None:
                 new = _where(mask, new, old)
@@ -330,22 +324,12 @@ def compile_block(body: list[ir.Stmt]) -> StmtFn:
     return run
 
 
-def _has_discard(body: list[ir.Stmt]) -> bool:
-    for s in body:
-        if isinstance(s, ir.Discard):
-            return True
-        if isinstance(s, ir.If) and (_has_discard(s.then_body) or _has_discard(s.else_body)):
-            return True
-    return False
-
-
 @dataclass
 class CompiledProgram:
-    """A program's closure tree plus what evaluation needs to know about it."""
+    """A program's closure tree, and the length of the body it was compiled from (to notice an edit)."""
 
     program: ir.Program
     body: StmtFn
-    discards: bool
     statements: int
 
 
@@ -358,8 +342,7 @@ def compile_program(program: ir.Program) -> CompiledProgram:
     cached = _CACHE.get(program)
     if cached is not None and cached.statements == len(program.body):
         return cached
-    compiled = CompiledProgram(program, compile_block(program.body), _has_discard(program.body),
-                               len(program.body))
+    compiled = CompiledProgram(program, compile_block(program.body), len(program.body))
     _CACHE[program] = compiled
     return compiled
 

@@ -45,14 +45,16 @@ def _fit_input(arr: np.ndarray, t: Type) -> np.ndarray:
 
 
 def _fit_uniform(name: str, value: object, t: Type) -> np.ndarray:
+    """A uniform's value as a shared (batch 1) array of its variable's shape; a wrong size is a UsageError."""
     a = np.asarray(value)
     if a.size != t.size:
         raise UsageError(f"uniform '{name}' expects {t} ({t.size} values), got {a.size}")
     return cast(a.reshape((1, *t.shape)), t.base)
 
 
-def _count(inputs: dict[ir.Var, np.ndarray], count: int | None) -> int:
-    sizes = {a.shape[0] for a in inputs.values() if a.shape[0] != 1}
+def _count(inputs: list[np.ndarray], count: int | None) -> int:
+    """The invocation count: `count`, checked against the inputs' leading sizes (1 broadcasts), else theirs."""
+    sizes = {a.shape[0] for a in inputs if a.shape[0] != 1}
     if count is None:
         if len(sizes) > 1:
             raise UsageError(f"inputs disagree on the invocation count: {sorted(sizes)}")
@@ -77,7 +79,7 @@ def evaluate(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Ma
     for var in program.inputs:
         given = inputs.get(var.semantic) if var.semantic else None
         vals[var] = zeros(var.type) if given is None else _fit_input(given, var.type)
-    n = _count({v: vals[v] for v in program.inputs}, count)
+    n = _count([vals[v] for v in program.inputs], count)
     for var in program.uniforms:
         if var.name not in uniforms:
             raise UsageError(f"uniform '{var.name}' of program '{program.name}' has no value")
@@ -89,7 +91,7 @@ def evaluate(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Ma
         compiled.body(ctx, None)
     outputs: dict[str, np.ndarray] = {}
     for var in program.outputs:
-        value = ctx.vals.get(var, zeros(var.type))
+        value = ctx.vals[var]  # every output was given a zero value above
         full = np.broadcast_to(value, (n, *var.type.shape)).astype(dtype_of(var.type), copy=True)
         outputs[var.semantic or var.name] = full
     return EvalResult(outputs, ctx.killed)

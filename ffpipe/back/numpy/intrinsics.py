@@ -11,7 +11,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ...ir.types import Type
-from .values import align, cast
+from .values import align, cast, rank_of
 
 F32 = np.float32
 ONE = F32(1.0)
@@ -22,31 +22,19 @@ THREE = F32(3.0)
 Impl = Callable[[list[np.ndarray], list[Type], Type], np.ndarray]
 
 
-def _rank(t: Type) -> int:
-    return len(t.shape)
+def _aligned(args: list[np.ndarray], types: list[Type], base: str = "float") -> tuple[int, list[np.ndarray]]:
+    """The arguments' highest rank, and the arguments cast to `base` and aligned to it (scalars as (B, 1))."""
+    rank = max(rank_of(t) for t in types)
+    return rank, [align(cast(a, base), rank_of(t), rank) for a, t in zip(args, types, strict=True)]
 
 
-def _floats(args: list[np.ndarray], types: list[Type], rank: int) -> list[np.ndarray]:
-    return [align(cast(a, "float"), _rank(t), rank) for a, t in zip(args, types, strict=True)]
-
-
-def _elementwise(fn: Callable[..., np.ndarray]) -> Impl:
-    """Lift a NumPy function of float arrays to an intrinsic that broadcasts scalar arguments."""
-
-    def impl(args: list[np.ndarray], types: list[Type], result: Type) -> np.ndarray:
-        rank = max(_rank(t) for t in types)
-        return fn(*_floats(args, types, rank))
-
-    return impl
-
-
-def _same_base(fn: Callable[..., np.ndarray]) -> Impl:
-    """Like `_elementwise` but keeps int arguments int (min, max, abs, clamp on ints)."""
+def _elementwise(fn: Callable[..., np.ndarray], keep_int: bool = False) -> Impl:
+    """Lift a NumPy function of float arrays to an intrinsic that broadcasts scalar arguments; with
+    `keep_int`, an int result keeps int arguments int (min, max, abs, clamp, sign on ints)."""
 
     def impl(args: list[np.ndarray], types: list[Type], result: Type) -> np.ndarray:
-        rank = max(_rank(t) for t in types)
-        base = "int" if result.base == "int" else "float"
-        return fn(*[align(cast(a, base), _rank(t), rank) for a, t in zip(args, types, strict=True)])
+        base = "int" if keep_int and result.base == "int" else "float"
+        return fn(*_aligned(args, types, base)[1])
 
     return impl
 
@@ -58,7 +46,7 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def _mul(args: list[np.ndarray], types: list[Type], result: Type) -> np.ndarray:
     """HLSL mul: row vector times matrix is sum_i v[i] * M[i][j]; a matrix times a column vector is M @ v."""
     a, b = (cast(x, "float") for x in args)
-    ra, rb = _rank(types[0]), _rank(types[1])
+    ra, rb = rank_of(types[0]), rank_of(types[1])
     if ra == 0 or rb == 0:
         rank = max(ra, rb)
         return align(a, ra, rank) * align(b, rb, rank)
@@ -84,8 +72,7 @@ def _vector_op(fn: Callable[..., np.ndarray], scalar_fn: Callable[..., np.ndarra
     """Geometric functions (dot, length, ...) with their scalar-argument meaning for rank 0."""
 
     def impl(args: list[np.ndarray], types: list[Type], result: Type) -> np.ndarray:
-        rank = max(_rank(t) for t in types)
-        floats = _floats(args, types, rank)
+        rank, floats = _aligned(args, types)
         return scalar_fn(*floats) if rank == 0 else fn(*floats)
 
     return impl
@@ -137,9 +124,9 @@ INTRINSIC_IMPLS: dict[str, Impl] = {
     "normalize": _vector_op(_normalize, lambda x: x / np.abs(x)),
     "length": _vector_op(_length, np.abs),
     "distance": _vector_op(lambda a, b: _length(a - b), lambda a, b: np.abs(a - b)),
-    "max": _same_base(np.maximum),
-    "min": _same_base(np.minimum),
-    "clamp": _same_base(lambda x, lo, hi: np.minimum(np.maximum(x, lo), hi)),
+    "max": _elementwise(np.maximum, keep_int=True),
+    "min": _elementwise(np.minimum, keep_int=True),
+    "clamp": _elementwise(lambda x, lo, hi: np.minimum(np.maximum(x, lo), hi), keep_int=True),
     "saturate": _elementwise(lambda x: np.clip(x, ZERO, ONE)),
     "lerp": _elementwise(lambda a, b, t: a + t * (b - a)),
     "pow": _elementwise(_pow),
@@ -149,7 +136,7 @@ INTRINSIC_IMPLS: dict[str, Impl] = {
     "log2": _elementwise(np.log2),
     "sqrt": _elementwise(np.sqrt),
     "rsqrt": _elementwise(lambda x: ONE / np.sqrt(x)),
-    "abs": _same_base(np.abs),
+    "abs": _elementwise(np.abs, keep_int=True),
     "reflect": _vector_op(_reflect, lambda i, n: i - TWO * n * i * n),
     "sin": _elementwise(np.sin),
     "cos": _elementwise(np.cos),
@@ -159,7 +146,7 @@ INTRINSIC_IMPLS: dict[str, Impl] = {
     "ceil": _elementwise(np.ceil),
     "step": _elementwise(lambda a, x: (x >= a).astype(F32)),
     "smoothstep": _elementwise(_smoothstep),
-    "sign": _same_base(np.sign),
+    "sign": _elementwise(np.sign, keep_int=True),
     "fmod": _elementwise(_fmod),
     "transpose": _transpose,
     "any": _reduce(np.any),

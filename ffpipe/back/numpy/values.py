@@ -17,6 +17,11 @@ def dtype_of(t: Type) -> type[np.generic]:
     return DTYPES.get(t.base, np.float32)
 
 
+def rank_of(t: Type) -> int:
+    """HLSL rank: 0 scalar, 1 vector, 2 matrix (the number of axes after the invocation axis)."""
+    return len(t.shape)
+
+
 def cast(x: np.ndarray, base: str) -> np.ndarray:
     """Change the base type as HLSL does: float -> int truncates toward zero, to bool is `!= 0`."""
     want = DTYPES[base]
@@ -46,4 +51,5 @@ def materialise(x: np.ndarray, n: int, shape: tuple[int, ...]) -> np.ndarray:
 
 
 def zeros(t: Type) -> np.ndarray:
+    """A shared (batch 1) zero value of type `t`: what an unwritten variable reads."""
     return np.zeros((1, *t.shape), dtype=dtype_of(t))
