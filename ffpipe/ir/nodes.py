@@ -238,6 +238,9 @@ class Program:
     fragment: inputs are interpolated vertex outputs by semantic (COLOR0 diffuse, COLOR1 specular,
     TEXCOORDn, FOG0), output COLOR0 (float4, before the output merger).
     texture: a texture shader evaluated per texel; inputs POSITION0 (uv) and PSIZE0 (texel size), output COLOR0.
+
+    A program is not changed once it is lowered and validated: both back ends cache their translation of it
+    by identity (GLSL text, the interpreter's closure tree). To vary one, build a new Program.
     """
 
     stage: str
