@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..diagnostics import EffectError, UsageError
+from ..diagnostics import EffectError, Span, UsageError
 from ..ffp.states import MISSING_VERTEX_COLORS
 from ..frame import PIXEL_CENTER_MODES, DrawPass, Frame, Geometry
 from ..ir.module import Effect, Pass, Technique
@@ -29,13 +29,14 @@ def technique_label(effect: Effect, technique: Technique) -> str:
 
 def pick_technique(effect: Effect, name: str | None) -> Technique:
     """A technique by label (see `technique_label`; the first when None); UsageError listing the labels."""
+    in_file = Span(effect.source, 0, 0)  # the message names the file, with no line of its own
     if not effect.techniques:
-        raise UsageError(f"{effect.path}: the effect has no technique")
+        raise UsageError("the effect has no technique", in_file)
     if name is None:
         return effect.techniques[0]
     labels = [technique_label(effect, t) for t in effect.techniques]
     if name not in labels:
-        raise UsageError(f"{effect.path}: no technique '{name}'; available: {', '.join(labels)}")
+        raise UsageError(f"no technique '{name}'; available: {', '.join(labels)}", in_file)
     return effect.techniques[labels.index(name)]
 
 
