@@ -2,11 +2,7 @@
 
 from __future__ import annotations
 
-import os
-
-import pytest
-
-from ffpipe.back.glsl import emit_program, glslang_available
+from ffpipe.back.glsl import emit_program
 from ffpipe.ir.module import Pass
 from ffpipe.ir.nodes import (
     FRAGMENT,
@@ -100,15 +96,6 @@ def printed(expr: Expr, *, uniforms: list[Var] = (), inputs: list[Var] = (), sam
 def simple_pass(fragment_program: Program, varyings: dict[str, Type] | None = None) -> Pass:
     return Pass("P0", vertex=passthrough_vertex({"POSITION0": FLOAT4, **(varyings or {})}),
                 fragment=fragment_program)
-
-
-def require_glslang() -> None:
-    """Skip without glslangValidator, except on CI, where a missing strict check is a failure."""
-    if glslang_available():
-        return
-    if os.environ.get("CI") == "true":
-        pytest.fail("glslangValidator is required on CI (Debian package glslang-tools)")
-    pytest.skip("glslangValidator is not installed (Debian package glslang-tools)")
 
 
 def every_node_pass():

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import pytest
-from glsl_kit import every_node_pass, require_glslang
+from glsl_kit import every_node_pass
 
 from ffpipe.back.glsl import TARGETS, emit_pass, glslang_validate
 from ffpipe.back.glsl import glslang as glslang_module
 from ffpipe.diagnostics import EnvironmentUnavailable, UsageError
+from tests.environment import require_glslang
 
 
 @pytest.mark.parametrize("target", list(TARGETS))

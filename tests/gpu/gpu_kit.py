@@ -2,12 +2,8 @@
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
-import pytest
 
-from ffpipe.diagnostics import EnvironmentUnavailable
 from ffpipe.frame import BoundSampler, DrawPass, Frame, Geometry, TextureImage
 from ffpipe.ir.module import Pass, RenderState, SamplerState
 from ffpipe.ir.nodes import (
@@ -27,6 +23,7 @@ from ffpipe.ir.nodes import (
     Var,
 )
 from ffpipe.ir.types import FLOAT4, SAMPLER2D, Type, vec
+from tests.environment import require_gl
 
 NO_CULL = RenderState(cull_mode=1)
 
@@ -35,14 +32,8 @@ def gpu_backend():
     """The GPU back end, or a skip where this machine has no EGL context (a failure on CI)."""
     from ffpipe.gpu import GpuBackend
 
-    backend = GpuBackend()
-    try:
-        backend.renderer  # noqa: B018 - creates the context
-    except EnvironmentUnavailable as e:
-        if os.environ.get("CI") == "true":
-            pytest.fail(f"CI must provide llvmpipe through EGL: {e}")
-        pytest.skip(str(e))
-    return backend
+    require_gl()
+    return GpuBackend()
 
 
 def const(*values: float) -> Const:
