@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from ..diagnostics import Diagnostics, Source, UsageError
 from ..ir.module import Effect
-from .lower import lower_effect
-from .parser import parse_source
+from .fx.lower import lower_effect
+from .fx.parser import parse_source
 
 __all__ = ["parse_file", "parse_text"]
 

@@ -24,9 +24,9 @@ import yaml
 
 from ..diagnostics import Diagnostics, EffectError, Source, Span, suggest
 from ..ir.module import Effect
-from . import ast
-from .lower import lower_effect
-from .parser import parse_number, parse_source, parse_state_value
+from .fx import ast
+from .fx.lower import lower_effect
+from .fx.parser import parse_number, parse_source, parse_state_value
 
 TOP_KEYS = ("code", "techniques")
 PASS_KEYS = ("name", "states")

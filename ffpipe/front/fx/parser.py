@@ -10,9 +10,9 @@ from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 from lark.lexer import PatternStr
 
-from ..diagnostics import EffectError, Source, Span
+from ...diagnostics import EffectError, Source, Span
+from ..preprocess import Preprocessed, preprocess
 from . import ast
-from .preprocess import Preprocessed, preprocess
 
 _GRAMMAR = Path(__file__).with_name("fx.lark")
 

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..diagnostics import Diagnostics, EffectError, Span, suggest
-from ..ir import nodes as ir
-from ..ir.module import Parameter
-from ..ir.nodes import INPUT, LOCAL, OUTPUT, SAMPLER, UNIFORM, Const, Program, Var
-from ..ir.types import SAMPLER2D, Type, parse_type_name
+from ...diagnostics import Diagnostics, EffectError, Span, suggest
+from ...ir import nodes as ir
+from ...ir.module import Parameter
+from ...ir.nodes import INPUT, LOCAL, OUTPUT, SAMPLER, UNIFORM, Const, Program, Var
+from ...ir.types import SAMPLER2D, Type, parse_type_name
 from . import ast
 from .structs import Binding, HType, StructType, StructVar
 

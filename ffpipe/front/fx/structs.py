@@ -6,9 +6,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TypeVar
 
-from ..diagnostics import EffectError, Span, suggest
-from ..ir.nodes import Const, Expr, Ref, Var
-from ..ir.types import Type
+from ...diagnostics import EffectError, Span, suggest
+from ...ir.nodes import Const, Expr, Ref, Var
+from ...ir.types import Type
 
 
 @dataclass

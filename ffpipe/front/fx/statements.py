@@ -3,10 +3,10 @@ which are unrolled. Code after a statement that may return early is guarded by t
 
 from __future__ import annotations
 
-from ..diagnostics import EffectError, Span
-from ..ir import nodes as ir
-from ..ir.nodes import Assign, Const, Expr, If, Ref, Var
-from ..ir.types import BOOL, FLOAT, Type
+from ...diagnostics import EffectError, Span
+from ...ir import nodes as ir
+from ...ir.nodes import Assign, Const, Expr, If, Ref, Var
+from ...ir.types import BOOL, FLOAT, Type
 from . import ast
 from .ast_queries import assigned_names, contains_return
 from .context import InlineFrame, Scope

@@ -10,9 +10,9 @@ from __future__ import annotations
 import math
 import operator
 
-from ..diagnostics import Diagnostics, EffectError, Span
-from ..ir.nodes import Binary, Const, Convert, Expr, Index, Unary, reshape_allowed
-from ..ir.types import BOOL, Type
+from ...diagnostics import Diagnostics, EffectError, Span
+from ...ir.nodes import Binary, Const, Convert, Expr, Index, Unary, reshape_allowed
+from ...ir.types import BOOL, Type
 
 ARITHMETIC = ("+", "-", "*", "/")
 LOGIC = ("&&", "||")

@@ -8,11 +8,11 @@ storage, expressions.py type-checks with HLSL's conversions).
 
 from __future__ import annotations
 
-from ..diagnostics import EffectError, Span
-from ..ir import nodes as ir
-from ..ir.nodes import INPUT, OUTPUT, Var, canonical_semantic
-from ..ir.rewrite import variables
-from ..ir.types import Type
+from ...diagnostics import EffectError, Span
+from ...ir import nodes as ir
+from ...ir.nodes import INPUT, OUTPUT, Var, canonical_semantic
+from ...ir.rewrite import variables
+from ...ir.types import Type
 from . import ast
 from .ast_queries import assigned_names
 from .calls import CallLowerer

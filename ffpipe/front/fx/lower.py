@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import os
 
-from ..diagnostics import Diagnostics, EffectError, Source, Span, suggest
-from ..ffp import states as S
-from ..ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateValue, Technique, TextureDecl
-from ..ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
-from ..ir.types import FLOAT4, Type
+from ...diagnostics import Diagnostics, EffectError, Source, Span, suggest
+from ...ffp import states as S
+from ...ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateValue, Technique, TextureDecl
+from ...ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
+from ...ir.types import FLOAT4, Type
 from . import ast
 from .context import GlobalEnv, ProgramBuilder, Scope
 from .program import HlslLowerer, referenced_vars

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Collection
 
-from ..diagnostics import EffectError, Span, suggest
-from ..ffp import states as S
-from ..ir.module import ParamRef
+from ...diagnostics import EffectError, Span, suggest
+from ...ffp import states as S
+from ...ir.module import ParamRef
 from . import ast
 
 # How each value kind is described in messages.

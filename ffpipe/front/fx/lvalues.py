@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..diagnostics import EffectError, Span, suggest
-from ..ir.nodes import LOCAL, OUTPUT, Assign, Ref, Var
-from ..ir.types import vec
+from ...diagnostics import EffectError, Span, suggest
+from ...ir.nodes import LOCAL, OUTPUT, Assign, Ref, Var
+from ...ir.types import vec
 from . import ast
 from .context import Scope
 from .conversions import coerce

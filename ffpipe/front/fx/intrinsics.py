@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from ..diagnostics import Diagnostics, EffectError, Span
-from ..ir.nodes import COMPONENTWISE, UNARY_COMPONENTWISE, Binary, Call, Expr, Sample, Var
-from ..ir.types import BOOL, FLOAT, Type, mat, vec
+from ...diagnostics import Diagnostics, EffectError, Span
+from ...ir.nodes import COMPONENTWISE, UNARY_COMPONENTWISE, Binary, Call, Expr, Sample, Var
+from ...ir.types import BOOL, FLOAT, Type, mat, vec
 from .conversions import check_numeric, convert, match_shapes, with_base
 
 SAMPLE_FUNCTIONS = {"tex2D": "plain", "tex2Dproj": "proj", "tex2Dbias": "bias", "tex2Dlod": "lod"}

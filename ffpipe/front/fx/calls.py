@@ -4,9 +4,9 @@ back, the body lowered in place with its return value stored to a result variabl
 
 from __future__ import annotations
 
-from ..diagnostics import EffectError, Span, suggest
-from ..ir.nodes import LOCAL, SAMPLER, Assign, Const, Ref, Var
-from ..ir.types import BOOL
+from ...diagnostics import EffectError, Span, suggest
+from ...ir.nodes import LOCAL, SAMPLER, Assign, Const, Ref, Var
+from ...ir.types import BOOL
 from . import ast
 from .ast_queries import always_returns, assigned_names, needs_return_flag
 from .context import InlineFrame, Scope

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import re
 
-from ..diagnostics import EffectError, Span
-from ..ir.nodes import Const, Expr, Swizzle
-from ..ir.types import Type, vec
+from ...diagnostics import EffectError, Span
+from ...ir.nodes import Const, Expr, Swizzle
+from ...ir.types import Type, vec
 
 _SWIZZLE_SETS = ("xyzw", "rgba")
 _MATRIX_MEMBER = re.compile(r"_m([0-3])([0-3])|_([1-4])([1-4])")

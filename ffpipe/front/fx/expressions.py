@@ -5,10 +5,10 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 
-from ..diagnostics import EffectError, Span, suggest
-from ..ir import nodes as ir
-from ..ir.nodes import Const, Expr, Ref, Select, Var
-from ..ir.types import BOOL, FLOAT, INT, Type, vec
+from ...diagnostics import EffectError, Span, suggest
+from ...ir import nodes as ir
+from ...ir.nodes import Const, Expr, Ref, Select, Var
+from ...ir.types import BOOL, FLOAT, INT, Type, vec
 from . import ast
 from .context import InlineFrame, LowererBase, Scope
 from .conversions import arithmetic_base, binary, cast, check_numeric, coerce, convert, match_shapes, unary, with_base
