@@ -162,7 +162,7 @@ def bench(effect: Effect, options: RenderOptions, frames: int = 5) -> dict:
     frame = build(effect, options, tech, passes)
     result: dict = {"effect": str(effect.path), "technique": technique_label(effect, tech),
                     "size": list(options.size), "mesh": options.mesh, "frames": frames,
-                    "triangles": int(len(frame.geometry.indices))}
+                    "primitives": sum(int(len(d.geometry.indices)) for d in frame.draws)}
     for name in BACKENDS:
         b = backend(name)
         b.render(frame)

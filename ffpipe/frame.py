@@ -13,14 +13,21 @@ import numpy as np
 
 from .ir.module import Pass, SamplerState
 
+# Primitive kinds a Geometry holds, and the vertices each primitive has. Strips and fans are turned into
+# lists by the scene, which keeps D3D9's provoking (first) vertex first in every primitive.
+TRIANGLES, LINES, POINTS = "triangles", "lines", "points"
+PRIMITIVE_VERTICES = {TRIANGLES: 3, LINES: 2, POINTS: 1}
+
 
 @dataclass
 class Geometry:
-    """An indexed triangle list; `attributes` maps canonical semantics (POSITION0, NORMAL0, TEXCOORD0,
-    COLOR0, ...) to float32 arrays of shape (V, n); `indices` is int32 (T, 3)."""
+    """An indexed primitive list; `attributes` maps canonical semantics (POSITION0, NORMAL0, TEXCOORD0,
+    COLOR0, ...) to float32 arrays of shape (V, n); `indices` is int32 (N, k) with k the vertices of one
+    `primitive` (3 triangles, 2 lines, 1 points). A primitive's first index is its provoking vertex."""
 
     attributes: dict[str, np.ndarray]
     indices: np.ndarray
+    primitive: str = TRIANGLES
 
     @property
     def vertex_count(self) -> int:
@@ -65,18 +72,32 @@ class DrawPass:
     samplers: dict[str, BoundSampler]
 
 
+@dataclass
+class Draw:
+    """One draw call: its passes drawn in order over one geometry."""
+
+    geometry: Geometry
+    passes: list[DrawPass]
+
+
 PIXEL_CENTER_MODES = ("d3d9", "gl")
 
 
 @dataclass
 class Frame:
-    """Passes drawn in order over one geometry into one RGBA8 target with a depth buffer (cleared to 1)."""
+    """Draws, in order, into one RGBA8 target with a depth buffer (cleared to 1)."""
 
     size: tuple[int, int]  # (width, height)
-    geometry: Geometry
-    passes: list[DrawPass]
+    draws: list[Draw]
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     pixel_center: str = "d3d9"
+
+    @classmethod
+    def single(cls, size: tuple[int, int], geometry: Geometry, passes: list[DrawPass],
+               clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
+               pixel_center: str = "d3d9") -> Frame:
+        """A frame of one draw (what `ffpipe render` draws without a scene file)."""
+        return cls(size, [Draw(geometry, passes)], clear_color, pixel_center)
 
     @property
     def width(self) -> int:

@@ -124,7 +124,7 @@ def build_batch(cases: list[Case], diagnostics: Diagnostics | None = None) -> Ba
     matrices = SceneMatrices()
     binder = UniformBinder(effect, SceneContext(matrices, 0.0))
     draw = DrawPass(merged, binder.pass_(merged), resolve_textures(effect, merged, uniforms_for=binder.program))
-    frame = Frame((columns * TILE, rows * TILE), tiles_geometry(len(cases), columns, rows), [draw],
+    frame = Frame.single((columns * TILE, rows * TILE), tiles_geometry(len(cases), columns, rows), [draw],
                   clear_color=(0.0, 0.0, 0.0, 0.0), pixel_center="d3d9")
     return Batch(cases, frame, columns)
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..back.glsl import GlslPass, conventions, emit_pass
 from ..diagnostics import FfpipeError
-from ..frame import DrawPass, Frame, TextureImage, half_pixel_offset
+from ..frame import LINES, POINTS, TRIANGLES, DrawPass, Frame, TextureImage, half_pixel_offset
 from ..ir.module import Pass, SamplerState
 from . import render_state, textures
 from .context import get_context, get_gl
@@ -19,7 +19,7 @@ from .programs import ProgramCache
 from .samplers import SamplerCache
 
 TARGET = "glsl330"
-_TRIANGLES = 0x0004
+_MODES = {TRIANGLES: 0x0004, LINES: 0x0001, POINTS: 0x0000}  # GL_TRIANGLES, GL_LINES, GL_POINTS
 _GLSL_CACHE_SIZE = 256
 _UNBOUND_STATE = SamplerState()  # point, wrap: the 1x1 black texel whatever the coordinate
 
@@ -100,17 +100,21 @@ class GpuBackend:
         render_state.reset_for_clear(fbo)
         fbo.clear(*(float(c) for c in frame.clear_color), depth=1.0)
         half = half_pixel_offset(frame)
-        mesh = MeshBuffers(rt.ctx, frame.geometry) if np.asarray(frame.geometry.indices).size else None
         uploaded: dict[int, Any] = {}
+        meshes: list[MeshBuffers] = []
         try:
-            for draw in frame.passes:
-                if mesh is not None:
+            for call in frame.draws:
+                if not np.asarray(call.geometry.indices).size:
+                    continue
+                mesh = MeshBuffers(rt.ctx, call.geometry)
+                meshes.append(mesh)
+                for draw in call.passes:
                     self._draw(rt, fbo, mesh, draw, half, uploaded)
             data = fbo.read(components=4, alignment=1)
         finally:
             for texture in uploaded.values():
                 texture.release()
-            if mesh is not None:
+            for mesh in meshes:
                 mesh.release()
         pixels = np.frombuffer(data, dtype=np.uint8).reshape(height, width, 4)
         self.timings = {"total": time.perf_counter() - t0}
@@ -124,7 +128,7 @@ class GpuBackend:
         self._bind_samplers(rt, program, glsl, draw, uploaded)
         render_state.apply(rt.ctx, rt.gl, fbo, draw.pass_.render)
         name = draw.pass_.vertex.name if draw.pass_.vertex else ""
-        mesh.vertex_array(program, glsl, name).render(_TRIANGLES)
+        mesh.vertex_array(program, glsl, name).render(_MODES[mesh.geometry.primitive])
 
     @staticmethod
     def _bind_samplers(rt: _Runtime, program: Any, glsl: GlslPass, draw: DrawPass,

@@ -8,7 +8,7 @@ import numpy as np
 
 from ..back.glsl import GlslPass
 from ..diagnostics import FfpipeError, UsageError
-from ..frame import Geometry
+from ..frame import PRIMITIVE_VERTICES, Geometry
 
 
 class MeshBuffers:
@@ -20,8 +20,9 @@ class MeshBuffers:
         self._vbos: dict[str, tuple[Any, int]] = {}
         self._objects: list[Any] = []
         indices = np.asarray(geometry.indices)
-        if indices.ndim != 2 or indices.shape[1] != 3:
-            raise UsageError(f"geometry indices must be (T, 3), not {indices.shape}")
+        per = PRIMITIVE_VERTICES.get(geometry.primitive)
+        if per is None or indices.ndim != 2 or indices.shape[1] != per:
+            raise UsageError(f"geometry indices of {geometry.primitive} must be (N, {per}), not {indices.shape}")
         counts = {np.asarray(a).shape[0] for a in geometry.attributes.values()}
         if len(counts) > 1:
             raise UsageError(f"geometry attributes have different vertex counts: {sorted(counts)}")

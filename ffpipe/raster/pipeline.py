@@ -16,7 +16,7 @@ import numpy as np
 
 from ..back.numpy import evaluate
 from ..diagnostics import UsageError
-from ..frame import DrawPass, Frame, half_pixel_offset
+from ..frame import TRIANGLES, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir import nodes as ir
 from ..ir.module import Pass
 from .clip import Clipped, clip_triangles, to_gl_depth
@@ -79,8 +79,9 @@ class InterpBackend:
         """(H, W, 4) uint8, row 0 the top of the screen."""
         self.timings = {"vertex": 0.0, "raster": 0.0, "fragment": 0.0, "merge": 0.0}
         target = Target(frame.width, frame.height, frame.clear_color)
-        for draw in frame.passes:
-            self._draw(frame, draw, target)
+        for call in frame.draws:
+            for draw in call.passes:
+                self._draw(frame, call.geometry, draw, target)
         return target.image()
 
     def _timed(self, part: str, fn: Callable[..., T], *args: Any) -> T:
@@ -89,13 +90,13 @@ class InterpBackend:
         self.timings[part] += time.perf_counter() - start
         return result
 
-    def _draw(self, frame: Frame, draw: DrawPass, target: Target) -> None:
+    def _draw(self, frame: Frame, geometry: Geometry, draw: DrawPass, target: Target) -> None:
         pass_ = draw.pass_
         if pass_.vertex is None or pass_.fragment is None:
             missing = "vertex" if pass_.vertex is None else "fragment"
             raise UsageError(f"pass '{pass_.name}' has no {missing} program (run ffp.lower_pass first)")
-        pos, varyings, layout = self._timed("vertex", _vertex_stage, frame, draw)
-        clipped, setup, quads = self._timed("raster", _raster_stage, frame, pass_, pos, varyings)
+        pos, varyings, layout = self._timed("vertex", _vertex_stage, frame, geometry, draw)
+        clipped, setup, quads = self._timed("raster", _raster_stage, frame, geometry, pass_, pos, varyings)
         samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
         # Helper invocations (the uncovered pixels of a quad) only feed derivatives, and the only reads of
         # derivatives are the samplers' levels of detail: without those, shade covered pixels alone.
@@ -123,11 +124,10 @@ class InterpBackend:
             self._timed("merge", merge, target, pixel, prim, depth, color, pass_.render)
 
 
-def _vertex_stage(frame: Frame, draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout]:
+def _vertex_stage(frame: Frame, geometry: Geometry, draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout]:
     """Clip positions with the half-pixel offset applied, and the varying table the fragment program reads."""
     pass_ = draw.pass_
     assert pass_.vertex is not None and pass_.fragment is not None
-    geometry = frame.geometry
     samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
     res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=geometry.vertex_count)
     if "POSITION0" not in res.outputs:
@@ -140,9 +140,11 @@ def _vertex_stage(frame: Frame, draw: DrawPass) -> tuple[np.ndarray, np.ndarray,
     return pos, varyings, layout
 
 
-def _raster_stage(frame: Frame, pass_: Pass, pos: np.ndarray,
+def _raster_stage(frame: Frame, geometry: Geometry, pass_: Pass, pos: np.ndarray,
                   varyings: np.ndarray) -> tuple[Clipped, Setup, Quads]:
-    clipped = clip_triangles(to_gl_depth(pos), varyings, frame.geometry.indices)
+    if geometry.primitive != TRIANGLES:
+        raise UsageError(f"the interpreter draws triangles only, not {geometry.primitive}")
+    clipped = clip_triangles(to_gl_depth(pos), varyings, geometry.indices)
     setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, frame.width, frame.height,
                             pass_.render.cull_mode, clipped.first_new)
     return clipped, setup, rasterize(setup, frame.width, frame.height)

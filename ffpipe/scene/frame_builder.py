@@ -114,4 +114,4 @@ def build_frame(effect: Effect, technique_name: str | Technique | None, mesh_spe
     color = tuple(float(c) for c in clear_color)
     if len(color) != 4:
         raise UsageError(f"clear colour must have 4 components (RGBA), got {len(color)}")
-    return Frame((w, h), geometry, draws, color, pixel_center)
+    return Frame.single((w, h), geometry, draws, color, pixel_center)

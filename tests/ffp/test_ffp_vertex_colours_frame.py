@@ -60,7 +60,7 @@ def test_fixed_function_pass_on_a_mesh_without_specular_renders_the_default_spec
     # as (0, 0, 0, 1); selecting it gives black with alpha 255 (the documentation's white would give 255s).
     effect = load_text(SPECULAR, "spec.fx")
     frame = build_frame(effect, "T", "quad", (4, 4))
-    np.testing.assert_array_equal(frame.geometry.attributes["COLOR1"], [[0, 0, 0, 1]] * 4)
+    np.testing.assert_array_equal(frame.draws[0].geometry.attributes["COLOR1"], [[0, 0, 0, 1]] * 4)
     image = InterpBackend().render(frame)
     assert tuple(int(c) for c in image[2, 2]) == (0, 0, 0, 255)
 
@@ -77,8 +77,8 @@ def test_fixed_function_vertex_stage_passes_the_mesh_diffuse_to_the_pixels() -> 
     effect = load_text("technique T { pass P { ColorOp[0] = SelectArg1; ColorArg1[0] = Diffuse;"
                        " AlphaOp[0] = SelectArg1; AlphaArg1[0] = Diffuse; } }", "diffuse.fx")
     frame = build_frame(effect, None, "quad", (4, 4))
-    mesh = frame.geometry
+    mesh = frame.draws[0].geometry
     colors = np.tile(np.array([0.2, 0.4, 0.6, 0.8], np.float32), (len(mesh.attributes["POSITION0"]), 1))
-    frame.geometry = Geometry({**mesh.attributes, "COLOR0": colors}, mesh.indices)
+    frame.draws[0].geometry = Geometry({**mesh.attributes, "COLOR0": colors}, mesh.indices)
     image = InterpBackend().render(frame)
     assert tuple(int(c) for c in image[2, 2]) == (51, 102, 153, 204)

@@ -99,7 +99,7 @@ def frame(pass_: Pass | list[DrawPass], size: tuple[int, int], geom: Geometry | 
           uniforms: dict[str, np.ndarray] | None = None, samplers: dict[str, BoundSampler] | None = None,
           clear: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0), pixel_center: str = "gl") -> Frame:
     passes = pass_ if isinstance(pass_, list) else [DrawPass(pass_, uniforms or {}, samplers or {})]
-    return Frame(size, geom or geometry(quad()), passes, clear_color=clear, pixel_center=pixel_center)
+    return Frame.single(size, geom or geometry(quad()), passes, clear_color=clear, pixel_center=pixel_center)
 
 
 def sample_uv(s: Var) -> tuple[Program, dict[str, Type]]:

@@ -67,7 +67,7 @@ def frame(positions, indices, *, size=(16, 16), attributes=None, render=NO_CULL,
         p = Pass("p0", vertex=vertex or passthrough_vertex(varyings), fragment=fragment or color_fragment(),
                  render=render)
         passes = [DrawPass(p, {}, samplers or {})]
-    return Frame(size, Geometry(attrs, np.asarray(indices, dtype=np.int32).reshape(-1, 3)), passes,
+    return Frame.single(size, Geometry(attrs, np.asarray(indices, dtype=np.int32).reshape(-1, 3)), passes,
                  clear_color=clear, pixel_center=pixel_center)
 
 

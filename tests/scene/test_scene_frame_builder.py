@@ -27,24 +27,24 @@ def test_frame_has_one_bound_draw_pass_per_pass():
     frame = build_frame(_effect(), "Main", "quad", (8, 4), {"Light": "0,1,0"}, pixel_center="gl",
                         clear_color=(0.1, 0.2, 0.3, 1.0))
     assert frame.size == (8, 4) and frame.pixel_center == "gl" and frame.clear_color == (0.1, 0.2, 0.3, 1.0)
-    assert [d.pass_.name for d in frame.passes] == ["P0", "P1"]
-    np.testing.assert_array_equal(frame.passes[0].uniforms["Wvp"], np.eye(4))  # the quad's identity camera
-    np.testing.assert_array_equal(frame.passes[1].uniforms["Light"], [0, 1, 0])
-    np.testing.assert_array_equal(frame.passes[1].uniforms["ffp_tfactor"], [0.5] * 4)
-    assert len(frame.geometry.indices) == 2
+    assert [d.pass_.name for d in frame.draws[0].passes] == ["P0", "P1"]
+    np.testing.assert_array_equal(frame.draws[0].passes[0].uniforms["Wvp"], np.eye(4))  # the quad's identity camera
+    np.testing.assert_array_equal(frame.draws[0].passes[1].uniforms["Light"], [0, 1, 0])
+    np.testing.assert_array_equal(frame.draws[0].passes[1].uniforms["ffp_tfactor"], [0.5] * 4)
+    assert len(frame.draws[0].geometry.indices) == 2
 
 
 def test_first_technique_when_none_is_named_and_pass_subset():
     effect = _effect()
-    assert [d.pass_.name for d in build_frame(effect, None, "quad", (4, 4)).passes] == ["P0", "P1"]
+    assert [d.pass_.name for d in build_frame(effect, None, "quad", (4, 4)).draws[0].passes] == ["P0", "P1"]
     tech = effect.techniques[0]
     frame = build_frame(effect, tech, "quad", (4, 4), passes=[tech.passes[1]])
-    assert [d.pass_.name for d in frame.passes] == ["P1"]
+    assert [d.pass_.name for d in frame.draws[0].passes] == ["P1"]
 
 
 def test_sphere_frame_binds_the_perspective_camera():
     frame = build_frame(_effect(), "Main", "sphere", (64, 32))
-    wvp = frame.passes[0].uniforms["Wvp"].astype(np.float64)
+    wvp = frame.draws[0].passes[0].uniforms["Wvp"].astype(np.float64)
     clip = np.array([0, 0, -1, 1]) @ wvp  # the sphere's point nearest the camera: centre of the screen
     assert clip[3] == pytest.approx(2.2, rel=1e-5)  # 3.2 - 1 in front of the eye
     assert abs(clip[0]) < 1e-5 and abs(clip[1]) < 1e-5
@@ -81,7 +81,7 @@ def test_an_unnamed_technique_is_picked_by_its_index_label():
     effect = _effect()
     effect.techniques[1].name = ""
     frame = build_frame(effect, "technique1", "quad", (4, 4))
-    assert [d.pass_.name for d in frame.passes] == ["P1"]
+    assert [d.pass_.name for d in frame.draws[0].passes] == ["P1"]
     with pytest.raises(UsageError, match="no technique 'Other'; available: Main, technique1"):
         build_frame(effect, "Other", "quad", (4, 4))
 

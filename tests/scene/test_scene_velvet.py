@@ -35,7 +35,7 @@ def test_velvet_lookup_bakes_to_the_formula(velvet):
 def test_velvet_frame_binds_scene_semantics_and_the_lookup(velvet):
     frame = build_frame(velvet, "SteelVelvet", "torus", (64, 48))
     scene = scene_for("torus", make_mesh("torus"), (64, 48))
-    (draw,) = frame.passes
+    (draw,) = frame.draws[0].passes
     u = draw.uniforms
     np.testing.assert_allclose(u["WorldViewProj"], scene.world @ scene.view @ scene.projection, rtol=1e-5,
                                atol=1e-6)
