@@ -172,6 +172,8 @@ def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.f
             data = conventions.uniform_data(draw.uniforms[var.name], var.type)
         except FfpipeError as e:
             raise FfpipeError(f"uniform '{var.name}': {e.message}", var.span) from None
+        if var.type.is_array:  # the driver keeps the elements up to the last one the shader can read
+            data = data[: member.array_length * var.type.element.size]
         member.write(data.tobytes())
     member = program.get(glsl.half_pixel, None)
     if member is not None:

@@ -1,7 +1,9 @@
 """IR expressions, statements and programs: the one language both back ends execute.
 
 A `Program` is straight-line structured code (assignments, if/else, discard) over variables; functions
-are inlined and structs flattened by the front end, so back ends never see either. Every expression
+are inlined and structs flattened by the front end, so back ends never see either. Uniforms and locals may
+be arrays (`ir.types.array`); expressions read one element at a time (`ArrayIndex`) and an `Assign` with an
+`index` writes one. Every expression
 carries its result type. Values follow HLSL semantics: matrices are row-major `M[row][col]`, `mul(v, M)`
 is a row vector times a matrix, and binary operators work per component (one operand may be a scalar of
 the same base type, which is broadcast).
@@ -79,6 +81,24 @@ class Index(Expr):
     base: Expr
     index: int
     type: Type
+
+
+@dataclass(eq=False)
+class ArrayIndex(Expr):
+    """Element `index` of the array variable `array` (a uniform or a local): `C[2]`, `C[a0.x + 3]`.
+
+    `index` is a scalar int expression, a `Const` when the index is constant. An index outside
+    [0, length) reads the nearest element: the index is clamped, as D3D9 constant-register reads are
+    defined whatever the address register holds. A float index is the front end's to convert (with its
+    source language's rounding), so every back end sees the same integer.
+    """
+
+    array: Var
+    index: Expr
+
+    @property
+    def type(self) -> Type:  # type: ignore[override]
+        return self.array.type.element
 
 
 @dataclass(eq=False)
@@ -193,12 +213,17 @@ class Stmt:
 
 @dataclass(eq=False)
 class Assign(Stmt):
-    """`target = value`, or with `mask` (component indices) `target.xz = value`; value has the masked shape."""
+    """`target = value`, or with `mask` (component indices) `target.xz = value`; value has the masked shape.
+
+    With `index` (a scalar int expression), the target is an array local and the statement writes element
+    `index` (clamped into range, as `ArrayIndex` reads), through `mask` when given: `a[i].xz = value`.
+    """
 
     target: Var
     value: Expr
     mask: tuple[int, ...] | None = None
     span: Span | None = None
+    index: Expr | None = None
 
 
 @dataclass(eq=False)

@@ -1,6 +1,8 @@
-"""IR value types: scalars, vectors and matrices of float/int/bool, and 2D samplers.
+"""IR value types: scalars, vectors and matrices of float/int/bool, 2D samplers, and arrays of them.
 
 Shapes follow HLSL: a vector is `(n,)`, a matrix `floatRxC` is `(R, C)` (R rows of C columns), a scalar `()`.
+An array type (`float4 C[4]`) is its element's base and shape with a `length`; arrays have one dimension and
+live only in variables: an expression reads one element (`ir.nodes.ArrayIndex`), never the whole array.
 """
 
 from __future__ import annotations
@@ -12,22 +14,38 @@ BASES = ("float", "int", "bool", "sampler")
 
 @dataclass(frozen=True)
 class Type:
-    """A value type; `base` is one of BASES and `shape` its HLSL shape."""
+    """A value type; `base` is one of BASES and `shape` its HLSL shape (an array's element shape when `length`
+    is set)."""
 
     base: str
     shape: tuple[int, ...] = ()
+    length: int | None = None
+
+    @property
+    def is_array(self) -> bool:
+        return self.length is not None
+
+    @property
+    def element(self) -> Type:
+        """The element type of an array (the type itself otherwise)."""
+        return Type(self.base, self.shape)
+
+    @property
+    def value_shape(self) -> tuple[int, ...]:
+        """The shape of a whole value as an array of numbers: `(length, *shape)` for an array, else `shape`."""
+        return (self.length, *self.shape) if self.length is not None else self.shape
 
     @property
     def is_scalar(self) -> bool:
-        return self.shape == () and self.base != "sampler"
+        return self.shape == () and self.base != "sampler" and self.length is None
 
     @property
     def is_vector(self) -> bool:
-        return len(self.shape) == 1
+        return len(self.shape) == 1 and self.length is None
 
     @property
     def is_matrix(self) -> bool:
-        return len(self.shape) == 2
+        return len(self.shape) == 2 and self.length is None
 
     @property
     def is_sampler(self) -> bool:
@@ -35,9 +53,9 @@ class Type:
 
     @property
     def size(self) -> int:
-        """Number of components (1 for a scalar, R*C for a matrix)."""
+        """Number of components (1 for a scalar, R*C for a matrix, length times the element's for an array)."""
         n = 1
-        for d in self.shape:
+        for d in self.value_shape:
             n *= d
         return n
 
@@ -50,9 +68,11 @@ class Type:
         return self.shape[-1] if self.shape else 1
 
     def with_base(self, base: str) -> Type:
-        return Type(base, self.shape)
+        return Type(base, self.shape, self.length)
 
     def __str__(self) -> str:
+        if self.is_array:
+            return f"{self.element}[{self.length}]"
         if self.is_sampler:
             return "sampler2D"
         if self.is_vector:
@@ -79,6 +99,13 @@ def vec(n: int, base: str = "float") -> Type:
 
 def mat(rows: int, cols: int, base: str = "float") -> Type:
     return Type(base, (rows, cols))
+
+
+def array(element: Type, length: int) -> Type:
+    """`element[length]`: an array of scalars, vectors or matrices (not of samplers or arrays)."""
+    if element.is_array or element.is_sampler or length < 1:
+        raise ValueError(f"no array of {length} {element}")
+    return Type(element.base, element.shape, length)
 
 
 def parse_type_name(name: str) -> Type | None:

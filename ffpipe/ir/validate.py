@@ -10,7 +10,7 @@ from __future__ import annotations
 from ..diagnostics import EffectError, Span
 from . import nodes as ir
 from .module import Pass
-from .types import BOOL, FLOAT, Type, mat, vec
+from .types import BOOL, FLOAT, INT, Type, mat, vec
 
 # Fragment inputs that need no vertex output: defaults exist (COLOR0 diffuse, COLOR1 specular) or the
 # rasterizer supplies them.
@@ -70,6 +70,13 @@ class _Checker:
             raise self.fail(f"assignment to {s.target.kind} '{s.target.name}'")
         value = self.expr(s.value)
         t = s.target.type
+        if s.index is not None:
+            if not t.is_array:
+                raise self.fail(f"element assignment to '{s.target.name}', which is a {t}, not an array")
+            self.array_index(s.index, s.target)
+            t = t.element
+        elif t.is_array:
+            raise self.fail(f"assignment to the whole array '{s.target.name}' ({t})")
         if s.mask is None:
             want = t
         else:
@@ -100,7 +107,15 @@ class _Checker:
             return e.type
         if isinstance(e, ir.Ref):
             self.var(e.var)
+            if e.var.type.is_array:
+                raise self.fail(f"the array '{e.var.name}' ({e.var.type}) is read whole; read an element")
             return e.var.type
+        if isinstance(e, ir.ArrayIndex):
+            self.var(e.array)
+            if not e.array.type.is_array:
+                raise self.fail(f"'{e.array.name}' ({e.array.type}) is indexed as an array")
+            self.array_index(e.index, e.array)
+            return e.array.type.element
         if isinstance(e, ir.Swizzle):
             base = self.expr(e.base)
             if not (base.is_vector or base.shape == ()) or base.is_sampler:
@@ -168,6 +183,10 @@ class _Checker:
                 raise self.fail(f"sample ({e.mode}) coordinate must be {want}, got {coord}")
             return vec(4)
         raise self.fail(f"unknown expression {type(e).__name__}")
+
+    def array_index(self, index: ir.Expr, array: ir.Var) -> None:
+        if self.expr(index) != INT:
+            raise self.fail(f"the index of '{array.name}' must be a scalar int, got {index.type}")
 
     def numeric(self, t: Type, what: str) -> None:
         if t.is_sampler:
@@ -273,6 +292,8 @@ def validate_program(program: ir.Program) -> None:
                 raise checker.fail(f"'{v.name}' is listed as {kind} but is {v.kind}")
             if kind in (ir.INPUT, ir.OUTPUT) and not v.semantic:
                 raise checker.fail(f"{kind} '{v.name}' has no semantic")
+            if v.type.is_array and kind not in (ir.UNIFORM, ir.LOCAL):
+                raise checker.fail(f"{kind} '{v.name}' is an array ({v.type}); only uniforms and locals may be")
     for vars_ in (program.inputs, program.outputs):
         sems = [v.semantic for v in vars_]
         if len(set(sems)) != len(sems):

@@ -40,7 +40,7 @@ def parse_overrides(effect: Effect, sets: Mapping[str, Override] | None) -> dict
             if value.size != param.type.size:
                 raise UsageError(f"--set {name}: a {param.type} takes {param.type.size} number(s), "
                                  f"got {value.size}")
-            out[name] = value.reshape(param.type.shape)
+            out[name] = value.reshape(param.type.value_shape)
     return out
 
 
@@ -48,7 +48,7 @@ def fit_value(value: np.ndarray, type_: Type, what: str) -> np.ndarray:
     """Cast a value to a variable's shape as HLSL does: a vector keeps its first components, a matrix its
     upper-left block, a scalar fills everything; a value too small for the variable is an error."""
     value = np.asarray(value, dtype=np.float32)
-    target = type_.shape
+    target = type_.value_shape
     if value.shape == target:
         return value.copy()
     if value.ndim == 0:
@@ -65,11 +65,11 @@ def fit_value(value: np.ndarray, type_: Type, what: str) -> np.ndarray:
 def _initializer(param: Parameter) -> np.ndarray:
     values = np.asarray(param.value, dtype=np.float32)
     if values.size == 1:
-        return np.full(param.type.shape, values.reshape(()), dtype=np.float32)
+        return np.full(param.type.value_shape, values.reshape(()), dtype=np.float32)
     if values.size != param.type.size:
         raise EffectError(f"parameter '{param.name}' ({param.type}) has an initializer of {values.size} "
                           f"number(s); it needs {param.type.size}", param.span)
-    return values.reshape(param.type.shape)
+    return values.reshape(param.type.value_shape)
 
 
 class UniformBinder:

@@ -1,8 +1,9 @@
 """`--set NAME=VALUE` values: text to a float32 array of the parameter's HLSL shape.
 
 Accepted: a comma list with exactly one number per component (`0.7071,0,-0.7071`; a matrix takes its
-numbers as D3DXMATRIX rows, 16 for a float4x4), optionally in braces or brackets; `true`/`false` for bool;
-and for a float3/float4 a D3DCOLOR `0xAARRGGBB`, meaning RGBA = (RR, GG, BB, AA) / 255 (spec.md section 1).
+numbers as D3DXMATRIX rows, 16 for a float4x4; an array its elements in order, 16 for a float4[4]),
+optionally in braces or brackets; `true`/`false` for bool; and for a float3/float4 a D3DCOLOR `0xAARRGGBB`,
+meaning RGBA = (RR, GG, BB, AA) / 255 (spec.md section 1).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ def _example(type_: Type) -> str:
 
 
 def _d3dcolor(text: str, type_: Type, name: str) -> np.ndarray:
-    if type_.shape not in ((3,), (4,)):
+    if not type_.is_vector or type_.shape not in ((3,), (4,)):
         raise UsageError(f"--set {name}: a D3DCOLOR hex value fits a float3 or float4, but {name} is {type_}")
     word = int(text, 16)
     a, r, g, b = ((word >> s) & 0xFF for s in (24, 16, 8, 0))
@@ -73,15 +74,16 @@ def parse_value(text: str, type_: Type, name: str) -> np.ndarray:
     body = text.strip()
     if len(body) >= 2 and body[0] + body[-1] in ("{}", "[]", "()"):
         body = body[1:-1].strip()
-    if _HEX.fullmatch(body) and type_.shape in ((3,), (4,)):
+    if _HEX.fullmatch(body) and type_.is_vector and type_.shape in ((3,), (4,)):
         return _d3dcolor(body, type_, name)
     tokens = body.split(",") if body else []
     if not tokens or any(not t.strip() for t in tokens):
         raise UsageError(f"--set {name}: expected {type_.size} comma-separated number(s) for a {type_}, "
                          f"got '{text}' (e.g. --set {name}={_example(type_)})")
     if len(tokens) != type_.size:
-        what = "matrix rows as in D3DXMATRIX, " if type_.is_matrix else ""
+        what = "element after element, " if type_.is_array else ""
+        what += "matrix rows as in D3DXMATRIX, " if len(type_.shape) == 2 else ""
         raise UsageError(f"--set {name}: a {type_} takes {type_.size} number(s) ({what}comma-separated), "
                          f"got {len(tokens)}")
     values = np.array([_number(t, name) for t in tokens], dtype=np.float32)
-    return values.reshape(type_.shape)
+    return values.reshape(type_.value_shape)

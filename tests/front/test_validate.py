@@ -6,7 +6,7 @@ import pytest
 
 from ffpipe.diagnostics import EffectError, Source, Span
 from ffpipe.ir import nodes as ir
-from ffpipe.ir.types import BOOL, FLOAT, FLOAT2, FLOAT3, FLOAT4, SAMPLER2D, mat
+from ffpipe.ir.types import BOOL, FLOAT, FLOAT2, FLOAT3, FLOAT4, INT, SAMPLER2D, array, mat
 from ffpipe.ir.validate import validate_pass, validate_program
 
 from .conftest import parse
@@ -172,3 +172,66 @@ def test_error_carries_the_statement_span():
     with pytest.raises(EffectError) as info:
         validate_program(p)
     assert info.value.render().startswith("x.fx:1:6: error: invalid IR in fragment program 't'")
+
+
+# ---- arrays (ir.types.array, ArrayIndex, Assign.index)
+
+
+def _array_program(*body: ir.Stmt, array: ir.Var, extra=()) -> ir.Program:
+    p = fragment(locals_=[v for v in (array, *extra) if v.kind == ir.LOCAL])
+    p.uniforms = [v for v in (array, *extra) if v.kind == ir.UNIFORM]
+    p.body = list(body)
+    return p
+
+
+def test_array_reads_and_element_writes_validate():
+    c = ir.Var("C", array(FLOAT4, 4), ir.UNIFORM)
+    a = ir.Var("a", array(FLOAT4, 2), ir.LOCAL)
+    i = ir.Var("i", INT, ir.UNIFORM)
+    p = _array_program(array=c, extra=[a, i])
+    p.body = [
+        ir.Assign(a, ir.ArrayIndex(c, ir.Ref(i)), index=ir.Const(INT, (1.0,))),
+        ir.Assign(a, ir.Const(FLOAT, (0.5,)), mask=(3,), index=ir.Ref(i)),
+        ir.Assign(out_of(p), ir.ArrayIndex(a, ir.Const(INT, (1.0,)))),
+    ]
+    validate_program(p)
+
+
+def test_an_array_is_never_read_whole():
+    c = ir.Var("C", array(FLOAT4, 4), ir.UNIFORM)
+    p = _array_program(array=c)
+    p.body = [ir.Assign(out_of(p), ir.Ref(c))]
+    bad(p, r"the array 'C' \(float4\[4\]\) is read whole")
+
+
+def test_an_array_index_is_a_scalar_int():
+    c = ir.Var("C", array(FLOAT4, 4), ir.UNIFORM)
+    p = _array_program(array=c)
+    p.body = [ir.Assign(out_of(p), ir.ArrayIndex(c, ir.Const(FLOAT, (1.0,))))]
+    bad(p, "the index of 'C' must be a scalar int, got float")
+
+
+def test_only_arrays_are_indexed_and_element_written():
+    v = ir.Var("v", FLOAT4, ir.UNIFORM)
+    p = _array_program(array=v)
+    p.body = [ir.Assign(out_of(p), ir.ArrayIndex(v, ir.Const(INT, (0.0,))))]
+    bad(p, r"'v' \(float4\) is indexed as an array")
+    a = ir.Var("a", array(FLOAT4, 2), ir.LOCAL)
+    p = _array_program(array=a)
+    p.body = [ir.Assign(out_of(p), ir.Const(FLOAT4, (0, 0, 0, 1)), index=ir.Const(INT, (0.0,)))]
+    bad(p, "element assignment to 'color', which is a float4, not an array")
+    p.body = [ir.Assign(a, ir.Const(FLOAT4, (0, 0, 0, 1)))]
+    bad(p, r"assignment to the whole array 'a' \(float4\[2\]\)")
+
+
+def test_inputs_and_outputs_are_not_arrays():
+    uv = ir.Var("uv", array(FLOAT2, 2), ir.INPUT, "TEXCOORD0")
+    bad(fragment(inputs=[uv]), r"input 'uv' is an array \(float2\[2\]\)")
+
+
+def test_array_types_print_and_count_their_components():
+    bones = array(mat(4, 3), 20)
+    assert str(bones) == "float4x3[20]" and bones.size == 240 and bones.value_shape == (20, 4, 3)
+    assert not (bones.is_matrix or bones.is_vector or bones.is_scalar) and bones.element == mat(4, 3)
+    with pytest.raises(ValueError):
+        array(bones, 2)

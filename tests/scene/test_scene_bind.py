@@ -138,3 +138,32 @@ def test_internal_constants_bind_from_tuples_and_param_refs():
 def test_internal_uniform_with_a_semantic_binds_from_the_scene():
     out = _bind([], [_u("ffp_worldviewproj", FLOAT4X4, "WORLDVIEWPROJECTION0")])
     np.testing.assert_allclose(out["ffp_worldviewproj"], WORLD @ VIEW @ PROJ, rtol=1e-6)
+
+
+# ---- uniform arrays: initializer and --set fill elements in order
+
+
+def test_array_initializer_fills_elements_in_order():
+    from ffpipe.ir.types import array
+
+    c = array(FLOAT4, 2)
+    out = _bind([Parameter("C", c, value=(1, 2, 3, 4, 5, 6, 7, 8))], [_u("C", c)])
+    assert out["C"].shape == (2, 4) and out["C"].tolist() == [[1, 2, 3, 4], [5, 6, 7, 8]]
+
+
+def test_array_of_matrices_from_set_takes_rows_element_after_element():
+    from ffpipe.ir.types import array
+
+    bones = array(Type("float", (2, 2)), 2)
+    out = _bind([Parameter("B", bones)], [_u("B", bones)], sets={"B": "1,2,3,4,5,6,7,8"})
+    assert out["B"].tolist() == [[[1, 2], [3, 4]], [[5, 6], [7, 8]]]
+
+
+def test_array_set_with_the_wrong_count_names_the_count():
+    from ffpipe.ir.types import array
+
+    c = array(FLOAT4, 2)
+    with pytest.raises(UsageError, match=r"a float4\[2\] takes 8 number\(s\) \(element after element"):
+        _bind([Parameter("C", c)], [_u("C", c)], sets={"C": "1,2,3,4"})
+    with pytest.raises(UsageError, match="got 1$"):  # a D3DCOLOR is one number here, not a colour
+        _bind([Parameter("C", c)], [_u("C", c)], sets={"C": "0xff00ff00"})

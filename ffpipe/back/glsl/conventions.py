@@ -7,6 +7,10 @@ lives here so that it can be read, and checked, once:
 - Matrices: an HLSL `floatRxC` (R rows of C) is uploaded row-major *unchanged* into a GLSL `matRxC`
   (R columns of C). Column i of the GLSL matrix is then HLSL row i, i.e. the GLSL value is the transpose of
   the HLSL one, and `mul` reverses its operands: mul(v, M) -> M * v, mul(M, v) -> v * M, mul(A, B) -> B * A.
+  An array of matrices (`float4x3 Bones[20]`) is uploaded element after element in the same way, so every
+  element follows the same rule.
+- Arrays: an index outside the array reads (and writes) the nearest element, as the IR defines; GLSL
+  leaves such an access undefined, so every run-time index is clamped in the shader.
 - Clip space: z in [0, w] becomes z in [-w, w] at the end of the vertex shader, and positions move half a
   pixel so that D3D9 pixel centres land on GL's (the value comes from `ffpipe.frame.half_pixel_offset`).
 - Texture coordinates: none. Images are uploaded top row first, so D3D (0, 0) = GL (s, t) = (0, 0).
@@ -30,7 +34,10 @@ _VECTOR_PREFIX = {"float": "vec", "int": "ivec", "bool": "bvec"}
 
 
 def glsl_type(t: Type) -> str:
-    """The GLSL spelling of an IR type: float3 -> vec3, float4x3 -> mat4x3, float4x4 -> mat4."""
+    """The GLSL spelling of an IR type: float3 -> vec3, float4x3 -> mat4x3, float4x4 -> mat4, float4[8] ->
+    vec4[8] (the array-type form, for constructors; declarations put the length after the name)."""
+    if t.is_array:
+        return f"{glsl_type(t.element)}{array_suffix(t)}"
     if t.is_sampler:
         return "sampler2D"
     if t.is_scalar:
@@ -46,6 +53,18 @@ def glsl_type(t: Type) -> str:
         raise FfpipeError(f"GLSL has no {rows}x{cols} matrices ({t} is not supported by the GLSL back end)")
     # HLSL rows become GLSL columns: floatRxC -> matRxC (R columns of C components).
     return f"mat{rows}" if rows == cols else f"mat{rows}x{cols}"
+
+
+def array_suffix(t: Type) -> str:
+    """What follows the name in a declaration: `[8]` for an array of 8, nothing otherwise."""
+    return f"[{t.length}]" if t.is_array else ""
+
+
+def array_subscript(index: str | int, length: int) -> str:
+    """The subscript of an element read or write: a constant index clamped here, a run-time one in GLSL."""
+    if isinstance(index, int):
+        return f"[{min(max(index, 0), length - 1)}]"
+    return f"[clamp({index}, 0, {length - 1})]"
 
 
 # ------------------------------------------------------------------------------------------- matrices

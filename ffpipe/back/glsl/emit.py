@@ -188,8 +188,8 @@ class _StageEmitter:
             self._fragment_output()
         for v in self.p.locals:
             name = self.names.bind(v, self.names.fresh(names.LOCAL, v.name))
-            self.locals.append({"type": self._type(v), "name": name, "init": zero_value(v.type),
-                                "comment": ""})
+            self.locals.append({"type": self._type(v), "name": name, "array": conventions.array_suffix(v.type),
+                                "init": zero_value(v.type), "comment": ""})
         printer = ExprPrinter(self.names, self.p.stage)
         writer = StatementWriter(printer)
         writer.block(self.p.body)
@@ -217,8 +217,9 @@ class _StageEmitter:
     # -- declarations
 
     def _type(self, v: Var) -> str:
+        """The declared type (an array's element type: the length follows the name)."""
         try:
-            return conventions.glsl_type(v.type)
+            return conventions.glsl_type(v.type.element)
         except FfpipeError as e:
             raise FfpipeError(f"{v.kind} '{v.name}': {e.message}", v.span) from None
 
@@ -235,7 +236,8 @@ class _StageEmitter:
         for u in self.p.uniforms:
             name = self.names.bind(u, self.uniform_names[u.name])
             if id(u) in self.read:
-                uniforms.append({"type": self._type(u), "name": name, "source": u.name})
+                uniforms.append({"type": self._type(u), "name": name, "array": conventions.array_suffix(u.type),
+                                 "source": u.name})
                 self.stage.uniforms[name] = u
         for s in self.p.samplers:
             name = self.names.bind(s, self.sampler_names[s.name])

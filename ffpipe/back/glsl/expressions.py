@@ -14,6 +14,7 @@ import numpy as np
 from ...diagnostics import FfpipeError
 from ...ir.nodes import (
     COMPARISONS,
+    ArrayIndex,
     Binary,
     Call,
     Const,
@@ -70,6 +71,9 @@ def literal(value: float, base: str) -> str:
 
 def zero_value(t: Type) -> str:
     """The zero of a type, used to initialise locals and outputs deterministically."""
+    if t.is_array:
+        element = zero_value(t.element)
+        return f"{conventions.glsl_type(t)}({arguments([element] * (t.length or 0))})"
     if t.is_scalar:
         return literal(0.0, t.base)
     return f"{conventions.glsl_type(t)}({literal(0.0, t.base)})"  # mat(0.0) is all zeros
@@ -84,6 +88,7 @@ class ExprPrinter:
         self.helpers: set[str] = set()
         self._dispatch: dict[type, Callable[[Expr], str]] = {
             Const: self._const, Ref: self._ref, Swizzle: self._swizzle, Index: self._index,
+            ArrayIndex: self._array_index,
             Unary: self._unary, Binary: self._binary, Call: self._call, Construct: self._construct,
             Convert: self._convert, Select: self._select, Sample: self._sample,
         }
@@ -124,6 +129,15 @@ class ExprPrinter:
                 raise FfpipeError("swizzle of a scalar may only repeat .x")
             return base if len(e.comps) == 1 else f"{conventions.glsl_type(e.type)}({base})"
         return f"{base}.{''.join(XYZW[c] for c in e.comps)}"
+
+    def _array_index(self, e: ArrayIndex) -> str:  # type: ignore[override]
+        return self._ref(Ref(e.array)) + self.subscript(e.index, e.array.type)
+
+    def subscript(self, index: Expr, array: Type) -> str:
+        """`[i]` for an element of an array of type `array`, clamped into range."""
+        if isinstance(index, Const):
+            return conventions.array_subscript(int(index.value[0]), array.length or 0)
+        return conventions.array_subscript(strip_parens(self(index)), array.length or 0)
 
     def _index(self, e: Index) -> str:  # type: ignore[override]
         base = self(e.base)

@@ -57,7 +57,11 @@ class StatementWriter:
         name = self.expr.names.get(s.target)
         if name is None:
             raise FfpipeError(f"assignment to undeclared variable '{s.target.name}'", s.span)
-        if s.mask is None or s.target.type.is_scalar:
+        element = s.target.type
+        if s.index is not None:
+            name += self.expr.subscript(s.index, element)
+            element = element.element
+        if s.mask is None or element.is_scalar:
             return name
         return f"{name}.{''.join(XYZW[c] for c in s.mask)}"
 

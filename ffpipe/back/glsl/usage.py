@@ -6,6 +6,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from ...ir.nodes import (
+    ArrayIndex,
     Assign,
     Binary,
     Call,
@@ -43,6 +44,8 @@ def _children(e: Expr) -> Iterator[Expr]:
         yield e.if_false
     elif isinstance(e, Sample):
         yield e.coord
+    elif isinstance(e, ArrayIndex):
+        yield e.index
 
 
 def _expr_vars(e: Expr, out: dict[int, Var]) -> None:
@@ -50,6 +53,8 @@ def _expr_vars(e: Expr, out: dict[int, Var]) -> None:
         out[id(e.var)] = e.var
     elif isinstance(e, Sample):
         out[id(e.sampler)] = e.sampler
+    elif isinstance(e, ArrayIndex):
+        out[id(e.array)] = e.array
     for child in _children(e):
         _expr_vars(child, out)
 
@@ -59,7 +64,9 @@ def _walk(body: list[Stmt], read: dict[int, Var], written: dict[int, Var]) -> No
         if isinstance(s, Assign):
             _expr_vars(s.value, read)
             written[id(s.target)] = s.target
-            if s.mask is not None:  # a partial write keeps the other components: it reads the target
+            if s.index is not None:
+                _expr_vars(s.index, read)
+            if s.mask is not None or s.index is not None:  # a partial write keeps the rest: it reads the target
                 read[id(s.target)] = s.target
         elif isinstance(s, If):
             _expr_vars(s.cond, read)

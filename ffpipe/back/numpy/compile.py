@@ -17,7 +17,7 @@ from ...diagnostics import UsageError
 from ...ir import nodes as ir
 from ...ir.types import Type
 from .intrinsics import INTRINSIC_IMPLS
-from .values import align, cast, dtype_of, materialise, rank_of
+from .values import align, cast, clamp_index, dtype_of, materialise, rank_of
 
 SampleFn = Callable[[np.ndarray, str], np.ndarray]
 
@@ -77,6 +77,29 @@ def _index(e: ir.Index) -> ExprFn:
     if rank_of(e.base.type) == 0:
         return base
     return lambda ctx: base(ctx)[:, i]
+
+
+def _elements(array: np.ndarray, index: np.ndarray, length: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each invocation's (batch row, clamped element index) for an (B, length, ...) array and (B',) indices."""
+    batch = max(array.shape[0], index.shape[0])
+    rows = np.arange(batch) if array.shape[0] > 1 else np.zeros(batch, dtype=np.intp)
+    return rows, np.broadcast_to(clamp_index(index, length), (batch,))
+
+
+def _array_index(e: ir.ArrayIndex) -> ExprFn:
+    array = e.array
+    length = array.type.length or 0
+    index = compile_expr(e.index)
+    if isinstance(e.index, ir.Const):  # one element for every invocation
+        k = int(clamp_index(np.int64(e.index.value[0]), length))
+        return lambda ctx: ctx.vals[array][:, k]
+
+    def run(ctx: Context) -> np.ndarray:
+        values = ctx.vals[array]
+        rows, cols = _elements(values, cast(index(ctx), "int"), length)
+        return values[rows, cols]
+
+    return run
 
 
 def _unary(e: ir.Unary) -> ExprFn:
@@ -218,7 +241,8 @@ def _sample(e: ir.Sample) -> ExprFn:
 
 
 _EXPR_COMPILERS: dict[type, Callable[[ir.Expr], ExprFn]] = {
-    ir.Const: _const, ir.Ref: _ref, ir.Swizzle: _swizzle, ir.Index: _index, ir.Unary: _unary,
+    ir.Const: _const, ir.Ref: _ref, ir.Swizzle: _swizzle, ir.Index: _index, ir.ArrayIndex: _array_index,
+    ir.Unary: _unary,
     ir.Binary: _binary, ir.Call: _call, ir.Construct: _construct, ir.Convert: _convert,
     ir.Select: _select, ir.Sample: _sample,
 }
@@ -232,16 +256,45 @@ def _where(mask: np.ndarray, new: np.ndarray, old: np.ndarray) -> np.ndarray:
 
 
 def _assign(s: ir.Assign) -> StmtFn:
-    value = compile_expr(s.value)
+    if s.index is not None:
+        return _assign_element(s)
+    store = _store(s)
     target = s.target
-    t = target.type
+
+    def run(ctx: Context, mask: np.ndarray | None) -> None:
+        ctx.vals[target] = store(ctx, mask, ctx.vals[target])
+
+    return run
+
+
+def _assign_element(s: ir.Assign) -> StmtFn:
+    """`a[i] = value` (through a mask when given): the element's new value is stored back into a copy."""
+    store = _store(s)
+    index = compile_expr(s.index)  # type: ignore[arg-type]
+    target = s.target
+    length = target.type.length or 0
+
+    def run(ctx: Context, mask: np.ndarray | None) -> None:
+        whole = materialise(ctx.vals[target], ctx.n, target.type.value_shape)
+        if whole is ctx.vals[target]:
+            whole = whole.copy()  # the old value may be shared with a uniform or an earlier copy
+        rows, cols = _elements(whole, cast(index(ctx), "int"), length)
+        whole[rows, cols] = store(ctx, mask, whole[rows, cols])
+        ctx.vals[target] = whole
+
+    return run
+
+
+def _store(s: ir.Assign) -> Callable[[Context, np.ndarray | None, np.ndarray], np.ndarray]:
+    """The new value of the assigned variable (or array element) from its `old` value, under `mask`."""
+    value = compile_expr(s.value)
+    t = s.target.type.element
     vrank = rank_of(s.value.type)
     base = t.base
     comps = list(s.mask) if s.mask is not None else None
 
-    def run(ctx: Context, mask: np.ndarray | None) -> None:
+    def run(ctx: Context, mask: np.ndarray | None, old: np.ndarray) -> np.ndarray:
         v = cast(value(ctx), base)
-        old = ctx.vals[target]
         if comps is None:
             if vrank < rank_of(t):
                 v = align(v, vrank, rank_of(t))
@@ -261,7 +314,7 @@ def _assign(s: ir.Assign) -> StmtFn:
                 src = np.broadcast_to(part[:, None] if len(comps) == 1 else part, sel.shape)
                 flat[:, comps] = _where(mask, src, sel)
             new = full
-        ctx.vals[target] = new
+        return new
 
     return run
 

@@ -49,7 +49,7 @@ def _fit_uniform(name: str, value: object, t: Type) -> np.ndarray:
     a = np.asarray(value)
     if a.size != t.size:
         raise UsageError(f"uniform '{name}' expects {t} ({t.size} values), got {a.size}")
-    return cast(a.reshape((1, *t.shape)), t.base)
+    return cast(a.reshape((1, *t.value_shape)), t.base)
 
 
 def _count(inputs: list[np.ndarray], count: int | None) -> int:

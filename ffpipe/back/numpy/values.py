@@ -1,7 +1,8 @@
 """Array layout of IR values: a leading invocation axis (N, or 1 for a shared value), then the HLSL shape.
 
-A scalar is (B,), a float3 (B, 3), a float4x3 (B, 4, 3). Keeping shared values at batch 1 lets uniforms and
-constants broadcast for free; `materialise` expands a value to the full N when it must be stored.
+A scalar is (B,), a float3 (B, 3), a float4x3 (B, 4, 3), an array float4[8] (B, 8, 4). Keeping shared values
+at batch 1 lets uniforms and constants broadcast for free; `materialise` expands a value to the full N when it
+must be stored.
 """
 
 from __future__ import annotations
@@ -52,4 +53,9 @@ def materialise(x: np.ndarray, n: int, shape: tuple[int, ...]) -> np.ndarray:
 
 def zeros(t: Type) -> np.ndarray:
     """A shared (batch 1) zero value of type `t`: what an unwritten variable reads."""
-    return np.zeros((1, *t.shape), dtype=dtype_of(t))
+    return np.zeros((1, *t.value_shape), dtype=dtype_of(t))
+
+
+def clamp_index(index: np.ndarray, length: int) -> np.ndarray:
+    """Array indices clamped into [0, length), as the IR defines an out-of-range element access."""
+    return np.clip(index, 0, length - 1)
