@@ -37,7 +37,10 @@ def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:
         if texture.function is not None:
             validate.validate_program(texture.function)
     for technique in effect.techniques:
+        # Each pass sits on the states the passes before it set (D3DX resets nothing between passes).
+        device = ffp.DEFAULT_DEVICE
         for pass_ in technique.passes:
-            ffp.lower_pass(effect, pass_, diag)
+            ffp.lower_pass(effect, pass_, diag, device)
             validate.validate_pass(pass_)  # validates the vertex and fragment programs first
+            device = device.with_states(pass_.states)
     return effect

@@ -1,5 +1,7 @@
-"""Fixed-function lowering: D3D9 pass states to typed render/sampler state and IR programs."""
+"""Fixed-function lowering: D3D9 pass states (on top of the device state) to typed render/sampler state and
+IR programs."""
 
+from .device import DEFAULT_DEVICE, DeviceState, lower_technique
 from .lower import lower_pass
 
-__all__ = ["lower_pass"]
+__all__ = ["DEFAULT_DEVICE", "DeviceState", "lower_pass", "lower_technique"]

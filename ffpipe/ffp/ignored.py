@@ -15,15 +15,15 @@ from .read import PassStates
 from .states import IGNORED_STATES, lookup_state
 
 
-def _number(states: PassStates, value: object, what: str) -> int | None:
-    """The state's value as an integer, or None when it is not known when the pass is lowered."""
+def _number(states: PassStates, value: object, what: str) -> float | None:
+    """The state's value as a number, or None when it is not one known when the pass is lowered."""
     if isinstance(value, ParamRef):
         try:
             value = states.parameter_value(value, what)[0]
         except EffectError:
             return None
     if isinstance(value, (bool, int, float)):
-        return int(value)
+        return float(value)
     return None
 
 
@@ -32,10 +32,10 @@ def _check(states: PassStates, name: str, label: str, sv: StateValue, fixed_vert
     if entry is None or (entry.fixed_vertex_only and not fixed_vertex):
         return
     if entry.enabled_by is not None:
-        switch = states.pass_.states.get((entry.enabled_by, None))
+        switch = states.get(entry.enabled_by)
         if switch is None or not _number(states, switch.value, entry.enabled_by):
             return  # D3D9 does not read it either
-    if _number(states, sv.value, label) in entry.harmless:
+    if entry.harmless is None or _number(states, sv.value, label) in entry.harmless:
         return
     note = f": {entry.note}" if entry.note else ""
     states.diagnostics.warn(f"{label} is not emulated by ffpipe; ignored{note}", sv.span)

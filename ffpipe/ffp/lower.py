@@ -10,7 +10,7 @@ from .after_pixel import extend_pixel_shader
 from .chain import Stage, read_chain, reads_specular
 from .epilogue import vertex_epilogue
 from .ignored import warn_ignored_states, warn_unemulated_inputs
-from .read import PassStates
+from .read import DeviceLike, PassStates
 from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
 from .stages import lower_fragment
@@ -64,12 +64,13 @@ def _warn_vertex_shader_states(states: PassStates, stages: list[Stage]) -> None:
                 f"{count} only picks the component PROJECTED divides by", ttff_span(states, st.index))
 
 
-def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics) -> None:
+def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: DeviceLike | None = None) -> None:
     """Fill pass_.render, .samplers, .constants, .fragment (PixelShader NULL/absent, or a compiled one with
-    fog / alpha test appended), .vertex (VertexShader NULL/absent) and apply the vertex epilogue. Running it
-    again on the same pass gives the same result.
+    fog / alpha test appended), .vertex (VertexShader NULL/absent) and apply the vertex epilogue, reading
+    each state from the pass, else from `device` (the host's device state), else its D3D9 default. Running
+    it again on the same pass gives the same result.
     """
-    states = PassStates(effect, pass_, diagnostics)
+    states = PassStates(effect, pass_, diagnostics, device)
     pass_.render = lower_render_state(states)
     resolver = SamplerResolver(states)
     constants = {k: v for k, v in pass_.constants.items() if not k.startswith("ffp_")}

@@ -6,11 +6,19 @@ render, sampler and stage lowerings agree.
 
 from __future__ import annotations
 
+from typing import Protocol
+
 from ..diagnostics import Diagnostics, EffectError, Span, suggest
 from ..ir.module import Effect, ParamRef, Pass, StateValue
 from .states import STATES, StateDef
 
 Key = tuple[str, "int | None"]
+
+
+class DeviceLike(Protocol):
+    """What a pass reads from the device state under it (ffp.device.DeviceState)."""
+
+    def get(self, name: str, index: int | None = None) -> StateValue | None: ...
 
 
 def _def(name: str) -> StateDef:
@@ -29,21 +37,30 @@ def pad_rgba(values: tuple) -> tuple[float, float, float, float]:
 
 
 class PassStates:
-    """The states of one pass: `get` gives the assignment or None; the typed readers, the value or default."""
+    """The states of one pass on top of the device state: `get` gives the pass's assignment, else the
+    device's, or None; the typed readers give the value, else the default."""
 
-    def __init__(self, effect: Effect, pass_: Pass, diagnostics: Diagnostics):
+    def __init__(self, effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: DeviceLike | None = None):
         self.effect = effect
         self.pass_ = pass_
         self.diagnostics = diagnostics
+        self.device = device
 
-    def get(self, name: str, index: int | None = None) -> StateValue | None:
-        """The assignment, accepting `State` for `State[0]` and `State[0]` for an unindexed state."""
+    def own(self, name: str, index: int | None = None) -> StateValue | None:
+        """The pass's own assignment, accepting `State` for `State[0]` and `State[0]` for an unindexed state."""
         states = self.pass_.states
         found = states.get((name, index))
         if found is None and index == 0:
             found = states.get((name, None))
         if found is None and index is None:
             found = states.get((name, 0))
+        return found
+
+    def get(self, name: str, index: int | None = None) -> StateValue | None:
+        """The pass's assignment, else the value the device holds, else None."""
+        found = self.own(name, index)
+        if found is None and self.device is not None:
+            found = self.device.get(name, index)
         return found
 
     def is_set(self, name: str, index: int | None = None) -> bool:

@@ -143,11 +143,51 @@ SWEEP: dict[str, tuple[object, dict[str, object]]] = {
     "BorderColor[0]": ((1.0, 0.0, 0.0, 1.0), {}), "MipMapLodBias[0]": (0.5, {}), "MaxMipLevel[0]": (2, {}),
     "MaxAnisotropy[0]": (4, {}), "SRGBTexture[0]": (True, {}),
 }
+STENCIL_ON = {"StencilEnable": True}
+TWO_SIDED = {"TwoSidedStencilMode": True}
+SWEEP.update({
+    "LastPixel": (False, {}), "StencilFail": ("ZERO", STENCIL_ON), "StencilZFail": ("INCR", STENCIL_ON),
+    "StencilPass": ("REPLACE", STENCIL_ON), "StencilFunc": ("LESS", STENCIL_ON), "StencilRef": (3, STENCIL_ON),
+    "StencilMask": (15, STENCIL_ON), "StencilWriteMask": (15, STENCIL_ON),
+    **{f"Wrap{n}": ("U", {}) for n in range(16)},
+    "Clipping": (False, {}), "Ambient": ((0.1, 0.1, 0.1, 1.0), {}), "FogVertexMode": ("EXP", {"FogEnable": True}),
+    "LocalViewer": (False, {}), "DiffuseMaterialSource": ("MATERIAL", {}),
+    "SpecularMaterialSource": ("MATERIAL", {}), "AmbientMaterialSource": ("COLOR1", {}),
+    "EmissiveMaterialSource": ("COLOR2", {}), "VertexBlend": ("2WEIGHTS", {}), "ClipPlaneEnable": (1, {}),
+    "PointSize": (4.0, {}), "PointSize_Min": (2.0, {}), "PointSpriteEnable": (True, {}),
+    "PointScaleEnable": (True, {}), "PointScale_A": (0.5, {}), "PointScale_B": (0.5, {}),
+    "PointScale_C": (0.5, {}), "MultiSampleMask": (1, {}), "PatchEdgeStyle": ("CONTINUOUS", {}),
+    "PointSize_Max": (8.0, {}), "IndexedVertexBlendEnable": (True, {}),
+    "TweenFactor": (0.5, {"VertexBlend": "TWEENING"}), "PositionDegree": ("LINEAR", {}),
+    "NormalDegree": ("QUADRATIC", {}), "ScissorTestEnable": (True, {}), "SlopeScaleDepthBias": (0.5, {}),
+    "AntialiasedLineEnable": (True, {}), "MinTessellationLevel": (2.0, {}), "MaxTessellationLevel": (4.0, {}),
+    "AdaptiveTess_X": (0.5, {}), "AdaptiveTess_Y": (0.5, {}), "AdaptiveTess_Z": (0.5, {}),
+    "AdaptiveTess_W": (0.5, {}), "EnableAdaptiveTessellation": (True, {}), "TwoSidedStencilMode": (True, {}),
+    "CCW_StencilFail": ("ZERO", TWO_SIDED), "CCW_StencilZFail": ("ZERO", TWO_SIDED),
+    "CCW_StencilPass": ("ZERO", TWO_SIDED), "CCW_StencilFunc": ("LESS", TWO_SIDED),
+    "SRGBWriteEnable": (True, {}), "DepthBias": (0.001, {}), "FVF": ("XYZ", {}), "PatchSegments": (2.0, {}),
+    "NPatchMode": (2.0, {}), "ElementIndex[0]": (1, {}), "DMapOffset[0]": (1, {}),
+    "LightType[0]": ("POINT", {}), "LightDiffuse[0]": ((0.5, 0.5, 0.5, 1.0), {}),
+    "LightSpecular[0]": ((0.5, 0.5, 0.5, 1.0), {}), "LightAmbient[0]": ((0.5, 0.5, 0.5, 1.0), {}),
+    "LightPosition[0]": ((1.0, 2.0, 3.0), {}), "LightDirection[0]": ((0.0, -1.0, 0.0), {}),
+    "LightRange[0]": (10.0, {}), "LightFalloff[0]": (1.0, {}), "LightAttenuation0[0]": (1.0, {}),
+    "LightAttenuation1[0]": (0.5, {}), "LightAttenuation2[0]": (0.25, {}), "LightTheta[0]": (0.5, {}),
+    "LightPhi[0]": (1.0, {}), "LightEnable[0]": (True, {}), "MaterialDiffuse": ((0.5, 0.5, 0.5, 1.0), {}),
+    "MaterialAmbient": ((0.5, 0.5, 0.5, 1.0), {}), "MaterialSpecular": ((0.5, 0.5, 0.5, 1.0), {}),
+    "MaterialEmissive": ((0.5, 0.5, 0.5, 1.0), {}), "MaterialPower": (8.0, {}),
+    "WorldTransform[0]": (MATRIX, {}), "ViewTransform": (MATRIX, {}), "ProjectionTransform": (MATRIX, {}),
+    "ClipPlane[0]": ((0.0, 1.0, 0.0, 0.0), {"ClipPlaneEnable": 1}),
+    **{f"{stage}ShaderConstant{suffix}[0]": ((1.0, 2.0, 3.0, 4.0), {}) for stage in ("Vertex", "Pixel")
+       for suffix in ("", "F", "I", "B", "1", "2", "3", "4")},
+})
 OBJECTS = {"Texture", "Sampler", "VertexShader", "PixelShader"}  # what a pass binds, not a state value
+# States no value of which changes a rendering: a debug monitor's token, and the write masks of render
+# targets 1..3 (ffpipe draws into one).
+NO_EFFECT = {"DebugMonitorToken", "ColorWriteEnable1", "ColorWriteEnable2", "ColorWriteEnable3"}
 
 
 def test_the_sweep_covers_every_state_ffpipe_knows() -> None:
-    assert {k.split("[")[0] for k in SWEEP} | OBJECTS == {d.name for d in STATES.values()}
+    assert {k.split("[")[0] for k in SWEEP} | OBJECTS | NO_EFFECT == {d.name for d in STATES.values()}
 
 
 def fingerprint(states: dict[str, object]) -> tuple[str, list[str]]:

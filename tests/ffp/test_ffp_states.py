@@ -160,3 +160,14 @@ def test_filter_fallback_applies_inside_a_sampler_state_bound_by_a_pixel_shader(
     lower_pass(effect, p, diags)
     assert (p.samplers["S"].state.min_filter, p.samplers["S"].state.mag_filter) == (2, 1)
     assert any(w.startswith("test.fx:1:7: warning: MinFilter = ANISOTROPIC") for w in diags.warnings)
+
+
+def test_the_documented_state_list_is_the_table():
+    # docs/effect-format.md carries the generated list of every state; regenerate it with
+    # `python -c "from ffpipe.ffp.state_list import state_list_markdown as m; print(m())"` when states change.
+    from pathlib import Path
+
+    from ffpipe.ffp.state_list import state_list_markdown
+
+    doc = (Path(__file__).parents[2] / "docs" / "effect-format.md").read_text()
+    assert state_list_markdown() in doc

@@ -50,6 +50,20 @@ def states_of(body: str, globals_: str = GLOBALS) -> dict:
         ("AddressU[0] = Mirror;", ("AddressU", 0), 2),
         # A stage state written without an index is stage 0.
         ("MagFilter = Linear;", ("MagFilter", 0), 2),
+        # The fixed-function vertex states: D3DLIGHTTYPE, D3DMATERIALCOLORSOURCE, D3DVERTEXBLENDFLAGS and
+        # D3DFVF numbers from d3d9types.h (XYZ 0x2 | NORMAL 0x10 | TEX1 0x100 = 0x112).
+        ("LightType[0] = Directional;", ("LightType", 0), 3),
+        ("LightType[7] = SPOT;", ("LightType", 7), 2),
+        ("LightEnable[12] = TRUE;", ("LightEnable", 12), True),
+        ("LightRange[0] = 100;", ("LightRange", 0), 100.0),
+        ("DiffuseMaterialSource = Color2;", ("DiffuseMaterialSource", None), 2),
+        ("VertexBlend = 2Weights;", ("VertexBlend", None), 2),
+        ("FVF = XYZ | NORMAL | TEX1;", ("FVF", None), 0x112),
+        ("FVF = D3DFVF_XYZRHW | D3DFVF_DIFFUSE;", ("FVF", None), 0x44),
+        ("ClipPlaneEnable = ClipPlane0 | ClipPlane2;", ("ClipPlaneEnable", None), 5),
+        ("Wrap0 = U | V;", ("Wrap0", None), 3),
+        ("StencilFunc = Equal;", ("StencilFunc", None), 3),
+        ("PointSize_Max = 32;", ("PointSize_Max", None), 32.0),
     ],
 )
 def test_state_value_names_numbers_and_flags(text, key, value):
@@ -211,3 +225,46 @@ def test_a_global_sampler_state_may_name_a_parameter_declared_before_it():
     decl = effect.samplers["S"]
     assert decl.texture == "T"
     assert decl.states["MaxAnisotropy"].value.name == "Aniso"
+
+
+@pytest.mark.parametrize(
+    "text, key, value",
+    [
+        # D3DCOLORVALUEs are not clamped, and take three or four numbers (alpha 1 when three).
+        ("LightDiffuse[0] = float4(2, 0.5, 0, 1);", ("LightDiffuse", 0), (2.0, 0.5, 0.0, 1.0)),
+        ("MaterialSpecular = {0.5, 0.5, 0.5};", ("MaterialSpecular", None), (0.5, 0.5, 0.5)),
+        ("MaterialAmbient = 0xff808080;", ("MaterialAmbient", None), (128 / 255, 128 / 255, 128 / 255, 1.0)),
+        ("LightDirection[1] = float3(0, -1, 1);", ("LightDirection", 1), (0.0, -1.0, 1.0)),
+        ("ClipPlane[2] = float4(0, 1, 0, -0.5);", ("ClipPlane", 2), (0.0, 1.0, 0.0, -0.5)),
+        ("WorldTransform[3] = <Xf>;", ("WorldTransform", 3), ParamRef("Xf")),
+        ("ViewTransform = (Xf);", ("ViewTransform", None), ParamRef("Xf")),
+        ("VertexShaderConstant4[0] = <Xf>;", ("VertexShaderConstant4", 0), ParamRef("Xf")),
+        ("PixelShaderConstantF[2] = {1, 2, 3, 4, 5, 6, 7, 8};", ("PixelShaderConstantF", 2),
+         (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0)),
+        ("MaterialPower = 16;", ("MaterialPower", None), 16.0),
+    ],
+)
+def test_fixed_function_vertex_state_values(text, key, value):
+    got = states_of(text)[key]
+    assert (got.name if isinstance(got, ParamRef) else got) == (value.name if isinstance(value, ParamRef) else value)
+
+
+def test_every_state_of_the_table_is_known_to_the_front_end_and_typos_are_still_suggested():
+    from ffpipe.diagnostics import EffectError
+    from ffpipe.ffp import states as S
+    from ffpipe.ffp.states import all_states
+
+    value_of_kind = {S.BOOL: "TRUE", S.INT: "1", S.FLOAT: "0.5", S.COLOR: "0xff000000",
+                     S.COLORVALUE: "float4(0, 0, 1, 1)", S.VECTOR: "float4(0, 0, 1, 1)", S.MATRIX: "<Xf>",
+                     S.CONSTANTS: "float4(1, 2, 3, 4)", S.TEXTURE: "<Tex>", S.SAMPLER: "(Samp)", S.SHADER: "NULL"}
+    lines = []
+    for d in all_states():
+        value = next(iter(S.ENUMS[d.enum])) if d.enum else value_of_kind[d.kind]
+        lines.append(f"{d.name.upper()}{'[1]' if d.indexed else ''} = {value};")
+    got = states_of("\n".join(lines))
+    assert set(got) == {(d.name, 1 if d.indexed else None) for d in all_states()}
+    with pytest.raises(EffectError, match=r"unknown state 'LigthType' \(did you mean 'LightType'\?\)"):
+        states_of("LigthType[0] = Point;")
+    with pytest.raises(EffectError, match=r"'Sphere' is not a valid value for LightType; expected one of POINT, "
+                                          r"SPOT, DIRECTIONAL"):
+        states_of("LightType[0] = Sphere;")

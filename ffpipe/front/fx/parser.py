@@ -49,6 +49,11 @@ def _lark() -> Lark:
     )
 
 
+# A state value name that starts with a digit (D3DVBF_1WEIGHTS ... 3WEIGHTS, 0WEIGHTS), which the lexer
+# reads as a NUMBER token.
+_DIGIT_WORD = re.compile(r"[0-9]+WEIGHTS", re.IGNORECASE)
+
+
 def parse_number(text: str, span: Span) -> ast.Number:
     """Check a NUMBER token (the grammar takes anything number-like) and give its value."""
     if _INT.fullmatch(text):
@@ -212,10 +217,12 @@ class _ToAst(Transformer):
         return (int(num.value), num.span)
 
     def value_term(self, items):
-        item = items[0]
-        if isinstance(item, Token):
-            return ast.Name(str(item), self.span(item))
-        return item
+        if len(items) == 1:
+            return ast.Name(str(items[0]), self.span(items[0]))
+        minus, tok = items
+        if minus is None and _DIGIT_WORD.fullmatch(str(tok)):
+            return ast.Name(str(tok), self.span(tok))  # a value name that starts with a digit: 2WEIGHTS
+        return self.signed_number(items)
 
     def sv_terms(self, items):
         return ast.SVTerms(list(items), items[0].span)

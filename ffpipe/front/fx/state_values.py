@@ -16,6 +16,9 @@ _KIND_WORDS = {
     S.INT: "a whole number",
     S.FLOAT: "a number",
     S.COLOR: "a colour (0xAARRGGBB or float4(r, g, b, a))",
+    S.COLORVALUE: "a colour (float4(r, g, b, a), or 0xAARRGGBB)",
+    S.VECTOR: "a vector (float3(x, y, z) or float4(...))",
+    S.CONSTANTS: "shader constants (a parameter, float4(...) or {numbers})",
     S.MATRIX: "a matrix ({16 numbers} or float4x4(...))",
     S.TEXTURE: "a texture (<T>)",
     S.SAMPLER: "a sampler ((S) or sampler_state {...})",
@@ -27,6 +30,12 @@ def d3dcolor(value: int) -> tuple[float, float, float, float]:
     """0xAARRGGBB -> (R, G, B, A) / 255."""
     v = value & 0xFFFFFFFF
     return (((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0, ((v >> 24) & 255) / 255.0)
+
+
+# Kinds written with numbers (a constructor or a braced list), and how many numbers each takes (() = any).
+_NUMERIC_KINDS = (S.COLOR, S.COLORVALUE, S.VECTOR, S.MATRIX, S.CONSTANTS, S.FLOAT, S.INT, S.BOOL)
+_COUNTS: dict[str, tuple[int, ...]] = {S.COLOR: (4,), S.COLORVALUE: (3, 4), S.VECTOR: (3, 4), S.MATRIX: (16,),
+                                       S.CONSTANTS: ()}
 
 
 class StateResolver:
@@ -72,13 +81,7 @@ class StateResolver:
             return self._param(sv.name, sv.span)
         if isinstance(sv, ast.SVTerms):
             return self._terms(d, sv)
-        if isinstance(sv, (ast.SVConstruct, ast.SVList)) and kind in (
-            S.COLOR,
-            S.MATRIX,
-            S.FLOAT,
-            S.INT,
-            S.BOOL,
-        ):
+        if isinstance(sv, (ast.SVConstruct, ast.SVList)) and kind in _NUMERIC_KINDS:
             return self._numbers(d, sv)
         raise EffectError(f"{d.name} expects {self._expected(d)}", sv.span)
 
@@ -133,7 +136,9 @@ class StateResolver:
             return int(term.value)
         if d.kind == S.FLOAT:
             return float(term.value)
-        if d.kind == S.COLOR:
+        if d.kind == S.CONSTANTS:
+            return (float(term.value),)
+        if d.kind in (S.COLOR, S.COLORVALUE):
             if not term.is_int:
                 raise EffectError(
                     f"{d.name} takes a colour as 0xAARRGGBB or float4(r, g, b, a), got '{term.text}'",
@@ -175,10 +180,11 @@ class StateResolver:
             values = self.constant(ast.ConstructExpr(sv.type_name, sv.args, sv.span))
         else:
             values = tuple(v for item in sv.items for v in self.constant(item))
-        want = {S.COLOR: 4, S.MATRIX: 16}.get(d.kind, 1)
-        if len(values) != want:
+        counts = _COUNTS.get(d.kind, (1,))
+        if counts and len(values) not in counts:
+            want = " or ".join(str(n) for n in counts)
             raise EffectError(
-                f"{d.name} takes {want} number{'s' if want > 1 else ''}, got {len(values)}", sv.span
+                f"{d.name} takes {want} number{'s' if counts != (1,) else ''}, got {len(values)}", sv.span
             )
         if d.kind == S.BOOL:
             return values[0] != 0

@@ -1,0 +1,71 @@
+"""Device state: what the host application set before a pass, which the pass's own states sit on top of.
+
+D3D9 keeps every state until something sets it again, and D3DX sets only the states a pass names, so a
+state a pass leaves alone keeps the value the host (or an earlier pass of the same technique) gave it. With
+no host state a state has its D3D9 creation default (the tables of states.py). ffpipe's host is the scene:
+`DeviceState` holds what a scene file's `device:` block and its draws' `states:` set, and `lower_technique`
+lowers each pass of a technique on top of the state the passes before it left.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, replace
+
+from ..diagnostics import Diagnostics
+from ..ir import validate
+from ..ir.module import Effect, Pass, StateValue, Technique
+from .lower import lower_pass
+from .read import Key
+
+
+@dataclass(frozen=True)
+class DeviceState:
+    """Device states by (canonical state name, index or None); absent states have their D3D9 default."""
+
+    states: Mapping[Key, StateValue] = field(default_factory=dict)
+
+    def get(self, name: str, index: int | None = None) -> StateValue | None:
+        """The value the device holds, accepting `State` for `State[0]` and `State[0]` for an unindexed one."""
+        found = self.states.get((name, index))
+        if found is None and index == 0:
+            found = self.states.get((name, None))
+        if found is None and index is None:
+            found = self.states.get((name, 0))
+        return found
+
+    def with_states(self, states: Mapping[Key, StateValue]) -> DeviceState:
+        """The device after `states` are set on top of it (what SetRenderState and friends do)."""
+        if not states:
+            return self
+        merged = dict(self.states)
+        merged.update(states)
+        return DeviceState(merged)
+
+    def key(self) -> tuple:
+        """A hashable summary of the values (not their spans), for caching what was lowered under it."""
+        return tuple(sorted(((name, -1 if index is None else index), _value_key(sv.value))
+                            for (name, index), sv in self.states.items()))
+
+
+def _value_key(value: object) -> object:
+    if isinstance(value, (bool, int, float, str, tuple)) or value is None:
+        return (type(value).__name__, value)
+    return (type(value).__name__, id(value))
+
+
+DEFAULT_DEVICE = DeviceState()
+
+
+def lower_technique(effect: Effect, technique: Technique, device: DeviceState, diagnostics: Diagnostics,
+                    passes: Iterable[Pass] | None = None) -> list[Pass]:
+    """Lowered, validated copies of the technique's passes (or of `passes`, in that order), each on top of
+    the device state the host gave and the passes before it set. The effect's own passes are not changed."""
+    lowered = []
+    for pass_ in technique.passes if passes is None else passes:
+        copy = replace(pass_, states=dict(pass_.states), samplers={}, constants={})
+        lower_pass(effect, copy, diagnostics, device)
+        validate.validate_pass(copy)
+        lowered.append(copy)
+        device = device.with_states(pass_.states)
+    return lowered
