@@ -21,9 +21,15 @@ from .read import Key
 
 @dataclass(frozen=True)
 class DeviceState:
-    """Device states by (canonical state name, index or None); absent states have their D3D9 default."""
+    """Device states by (canonical state name, index or None); absent states have their D3D9 default.
+
+    `vertex_format` is the vertex declaration the host draws with: the canonical semantics its vertices
+    carry (POSITION0, NORMAL0, COLOR0, TEXCOORD0, ...), or None when it is not known (then the
+    fixed-function stage assumes every element it reads is present). A pass's `FVF` state replaces it.
+    """
 
     states: Mapping[Key, StateValue] = field(default_factory=dict)
+    vertex_format: frozenset[str] | None = None
 
     def get(self, name: str, index: int | None = None) -> StateValue | None:
         """The value the device holds, accepting `State` for `State[0]` and `State[0]` for an unindexed one."""
@@ -40,12 +46,17 @@ class DeviceState:
             return self
         merged = dict(self.states)
         merged.update(states)
-        return DeviceState(merged)
+        return replace(self, states=merged)
+
+    def with_vertex_format(self, semantics: Iterable[str] | None) -> DeviceState:
+        """The device drawing vertices that carry `semantics` (None: not known)."""
+        return replace(self, vertex_format=None if semantics is None else frozenset(semantics))
 
     def key(self) -> tuple:
         """A hashable summary of the values (not their spans), for caching what was lowered under it."""
-        return tuple(sorted(((name, -1 if index is None else index), _value_key(sv.value))
-                            for (name, index), sv in self.states.items()))
+        values = tuple(sorted(((name, -1 if index is None else index), _value_key(sv.value))
+                              for (name, index), sv in self.states.items()))
+        return values, None if self.vertex_format is None else tuple(sorted(self.vertex_format))
 
 
 def _value_key(value: object) -> object:

@@ -56,3 +56,12 @@ def test_with_states_layers_later_values_over_earlier_ones_and_keys_ignore_spans
     # An indexed state written without its index is index 0, as in an effect.
     c = DEFAULT_DEVICE.with_states({("ColorOp", 0): StateValue(ENUMS["TOP"]["ADD"])})
     assert c.get("ColorOp", None).value == ENUMS["TOP"]["ADD"]
+
+
+def test_the_vertex_format_travels_with_the_device_state_and_is_part_of_its_key():
+    host = DEFAULT_DEVICE.with_vertex_format(["POSITION0", "NORMAL0"])
+    assert host.vertex_format == frozenset({"POSITION0", "NORMAL0"}) and DEFAULT_DEVICE.vertex_format is None
+    lit = host.with_states({("Lighting", None): StateValue(True)})
+    assert lit.vertex_format == host.vertex_format  # setting states keeps the declaration
+    assert host.key() != DEFAULT_DEVICE.key() and host.key() == DEFAULT_DEVICE.with_vertex_format(
+        ["NORMAL0", "POSITION0"]).key()
