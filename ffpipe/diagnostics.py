@@ -15,18 +15,23 @@ class Source:
     text: str = field(repr=False)
 
     def line_text(self, line: int) -> str:
-        lines = self.text.splitlines()
+        lines = self.text.split("\n")  # only LF ends a line, as for the parser (form feeds do not)
         return lines[line - 1] if 0 < line <= len(lines) else ""
 
 
 @dataclass(frozen=True)
 class Span:
-    """A place in a source: 1-based line and column, and how many characters the caret covers."""
+    """A place in a source: 1-based line and column, and how many characters the caret covers.
+
+    `notes` say how text at this place came to be there ("in expansion of macro X, ..."); every message
+    located at the span prints them after its own notes.
+    """
 
     source: Source | None
     line: int
     col: int
     length: int = 1
+    notes: tuple[str, ...] = field(default=(), compare=False)
 
     @property
     def path(self) -> str:
@@ -59,7 +64,7 @@ class FfpipeError(Exception):
         super().__init__(message)
         self.message = message
         self.span = span
-        self.notes = list(notes)
+        self.notes = [*notes, *(span.notes if span is not None else ())]
 
     def render(self) -> str:
         text = format_message(self.span, "error", self.message)
@@ -94,6 +99,7 @@ class Diagnostics:
         if self.strict:
             raise EffectError(message + " (an error under --strict)", span)
         text = format_message(span, "warning", message)
+        text = "\n".join([text, *(f"note: {n}" for n in (span.notes if span is not None else ()))])
         if text not in self.warnings:
             self.warnings.append(text)
 

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import functools
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 from lark.lexer import PatternStr
 
-from ...diagnostics import EffectError, Source, Span
+from ...diagnostics import Diagnostics, EffectError, Source, Span
 from ..preprocess import Preprocessed, preprocess
 from . import ast
 
@@ -517,18 +518,14 @@ def _parse(pre: Preprocessed, start: str):
         raise
 
 
-def parse_source(
-    source: Source, defines: dict[str, str] | None = None, display: Source | None = None
-) -> ast.EffectFile:
+def parse_source(source: Source, defines: Mapping[str, str] | None = None, display: Source | None = None, *,
+                 include_dirs: Sequence[str | Path] = (), diagnostics: Diagnostics | None = None) -> ast.EffectFile:
     """Preprocess and parse one effect file into its AST; syntax errors are located EffectErrors.
 
     With `display`, positions in `source` itself are reported against `display` (the YAML front end parses
     text laid out line for line like the YAML file it came from).
     """
-    pre = preprocess(source, defines)
-    if display is not None:
-        pre.origins = [(display if src is source else src, n) for src, n in pre.origins]
-    return _parse(pre, "start")
+    return _parse(preprocess(source, defines, include_dirs, diagnostics, display), "start")
 
 
 def parse_state_value(text: str, display: Source, line: int, col: int) -> ast.StateValueExpr:
