@@ -1,16 +1,17 @@
-"""The public operations behind the CLI: compile, render, verify, bench. Each takes a loaded Effect."""
+"""The public operations behind the CLI: compile, render, verify, bench (each takes a loaded Effect), and
+preprocess (a file's text after the preprocessor)."""
 
 from __future__ import annotations
 
 import statistics
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
-from .diagnostics import UsageError
+from .diagnostics import Diagnostics, UsageError
 from .frame import Backend, Frame
 from .ir.module import Effect, Pass, Technique
 from .scene.frame_builder import pick_technique, technique_label
@@ -37,6 +38,16 @@ class RenderOptions:
     pixel_center: str = "d3d9"
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     time: float = 0.0
+
+
+def preprocess_file(path: str | Path, *, defines: Mapping[str, str] | None = None,
+                    include_dirs: Sequence[str | Path] = (), diagnostics: Diagnostics | None = None) -> str:
+    """The text of the .fx file at `path` after the preprocessor, with `#line` markers where the file changes."""
+    from .front.preprocess import preprocess, read_source
+
+    if str(path).lower().endswith((".yaml", ".yml")):
+        raise UsageError(f"{path}: preprocess takes .fx files (a YAML effect's code is preprocessed when loaded)")
+    return preprocess(read_source(path, diagnostics), defines, include_dirs, diagnostics).expanded_text()
 
 
 def pass_label(technique: Technique, pass_: Pass) -> str:

@@ -52,8 +52,25 @@ def _color_option(text: str, flag: str) -> tuple[float, float, float, float]:
         raise UsageError(f"{flag}: {err}") from None
 
 
+def _add_preprocessor_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("-D", "--define", dest="defines", action="append", default=[], metavar="NAME[=VALUE]",
+                   help="define a macro for the preprocessor (VALUE defaults to 1)")
+    p.add_argument("-I", "--include-dir", dest="include_dirs", action="append", default=[], metavar="DIR",
+                   help="search DIR for #include files, after the including file's folder")
+
+
+def _defines(args: argparse.Namespace) -> dict[str, str]:
+    """-D NAME -> NAME=1, -D NAME=VALUE -> NAME=VALUE (VALUE may be empty), as C compilers read them."""
+    out = {}
+    for item in args.defines:
+        name, sep, value = item.partition("=")
+        out[name.strip()] = value if sep else "1"
+    return out
+
+
 def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512") -> None:
     p.add_argument("effect", help="effect file (.fx or .yaml)")
+    _add_preprocessor_options(p)
     p.add_argument("--technique", "-t", help="technique name (default: the first; verify: all)")
     p.add_argument("--pass", dest="pass_name", help="draw only this pass")
     p.add_argument("--mesh", default="torus", help="quad | sphere | torus | a mesh file (OBJ, PLY, glTF, STL)")
@@ -80,13 +97,24 @@ def _options(args: argparse.Namespace) -> api.RenderOptions:
 def _load(args: argparse.Namespace, diag: Diagnostics):
     from .load import load
 
-    return load(args.effect, diagnostics=diag)
+    return load(args.effect, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
 
 
 def _save_png(image, path: Path, opaque: bool = False) -> None:
     from .imageio import save_png
 
     save_png(image, path, opaque=opaque)
+
+
+def cmd_preprocess(args: argparse.Namespace, diag: Diagnostics) -> int:
+    text = api.preprocess_file(args.effect, defines=_defines(args), include_dirs=args.include_dirs,
+                               diagnostics=diag)
+    if args.output:
+        Path(args.output).write_text(text, encoding="utf-8")
+        print(args.output)
+    else:
+        sys.stdout.write(text)
+    return EXIT_OK
 
 
 def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
@@ -225,12 +253,19 @@ def parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("compile", help="write the GLSL of each pass")
     p.add_argument("effect")
+    _add_preprocessor_options(p)
     p.add_argument("--technique", "-t")
     p.add_argument("--pass", dest="pass_name")
     p.add_argument("--target", choices=api.TARGETS, default="glsl330")
     p.add_argument("-o", "--output", default=".", help="output folder")
     p.add_argument("--strict", action="store_true")
     p.set_defaults(run=cmd_compile)
+
+    p = sub.add_parser("preprocess", help="print an .fx file after the preprocessor (#include, #define, #if)")
+    p.add_argument("effect")
+    _add_preprocessor_options(p)
+    p.add_argument("-o", "--output", help="write the text to this file instead of standard output")
+    p.set_defaults(run=cmd_preprocess)
 
     p = sub.add_parser("render", help="render an effect to a PNG")
     _add_render_options(p)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from . import ffp, front
@@ -10,24 +11,28 @@ from .ir import validate
 from .ir.module import Effect
 
 
-def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bool = False) -> Effect:
+def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bool = False,
+         defines: Mapping[str, str] | None = None, include_dirs: Sequence[str | Path] = ()) -> Effect:
     """The effect at `path` (.fx, or .yaml/.yml) with every pass lowered and validated.
 
-    Warnings go to `diagnostics` (a fresh one when None); with `strict` they are errors.
+    Warnings go to `diagnostics` (a fresh one when None); with `strict` they are errors. `defines` (macro name
+    to body text, as `-D NAME=VALUE`) and `include_dirs` (`-I DIR`) go to the preprocessor.
     """
     diag = diagnostics if diagnostics is not None else Diagnostics(strict=strict)
     file = Path(path)
     if not file.is_file():
         raise UsageError(f"no such effect file: {file}")
-    effect = front.parse_file(file, diag)  # .yaml/.yml go to the YAML front end
+    # .yaml/.yml go to the YAML front end
+    effect = front.parse_file(file, diag, defines=defines, include_dirs=include_dirs)
     return lower_effect(effect, diag)
 
 
 def load_text(text: str, path: str = "<string>", *, diagnostics: Diagnostics | None = None,
-              strict: bool = False) -> Effect:
-    """Like `load`, for .fx text held in memory (`path` names it in messages)."""
+              strict: bool = False, defines: Mapping[str, str] | None = None,
+              include_dirs: Sequence[str | Path] = ()) -> Effect:
+    """Like `load`, for .fx text held in memory (`path` names it in messages and anchors #include)."""
     diag = diagnostics if diagnostics is not None else Diagnostics(strict=strict)
-    return lower_effect(front.parse_text(text, path, diag), diag)
+    return lower_effect(front.parse_text(text, path, diag, defines=defines, include_dirs=include_dirs), diag)
 
 
 def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:

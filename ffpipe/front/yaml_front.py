@@ -19,6 +19,8 @@ objects); the code is parsed laid out line for line as in the YAML file, so mess
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping, Sequence
+from pathlib import Path
 
 import yaml
 
@@ -131,8 +133,9 @@ def _passes(source: Source, node: yaml.Node) -> list[ast.PassDef]:
     return passes
 
 
-def parse_yaml(text: str, path: str = "<string>", diagnostics: Diagnostics | None = None) -> Effect:
-    """Parse a YAML effect into the IR Effect (same lowering as .fx)."""
+def parse_yaml(text: str, path: str = "<string>", diagnostics: Diagnostics | None = None, *,
+               defines: Mapping[str, str] | None = None, include_dirs: Sequence[str | Path] = ()) -> Effect:
+    """Parse a YAML effect into the IR Effect (same lowering as .fx); `code` goes through the preprocessor."""
     source = Source(path, text)
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
@@ -147,7 +150,9 @@ def parse_yaml(text: str, path: str = "<string>", diagnostics: Diagnostics | Non
     techniques: list[ast.TechniqueDef] = []
     for key, value in _mapping(source, root, "a YAML effect"):
         if key.value == "code":
-            items += parse_source(Source(path, _code_text(source, value)), display=source).items
+            code = Source(path, _code_text(source, value))
+            items += parse_source(code, defines, display=source, include_dirs=include_dirs,
+                                  diagnostics=diagnostics).items
         elif key.value == "techniques":
             for name, passes in _mapping(source, value, "'techniques'"):
                 techniques.append(

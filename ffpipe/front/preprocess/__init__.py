@@ -15,7 +15,7 @@ from .decoding import decode_bytes, normalize_newlines, read_source
 from .directives import Preprocessor
 from .sourcemap import Preprocessed
 
-__all__ = ["Preprocessed", "decode_bytes", "preprocess", "read_source"]
+__all__ = ["Preprocessed", "decode_bytes", "normalize_newlines", "preprocess", "read_source"]
 
 
 def preprocess(source: Source, defines: Mapping[str, str] | None = None, include_dirs: Sequence[str | Path] = (),

@@ -62,7 +62,7 @@ class Preprocessed:
         """The text with `#line` markers where the file changes or skips lines (`ffpipe preprocess`)."""
         out: list[str] = []
         last: tuple[Source | None, int] = (None, 0)
-        for text, (source, line) in zip(self.text.split("\n"), self.origins):
+        for text, (source, line) in zip(self.text.split("\n"), self.origins, strict=False):
             text = text.rstrip()
             if not text:
                 continue
@@ -112,7 +112,8 @@ class OutputBuilder:
             target = site.col - 1 if self.origins[-1] == (site.source, site.line) else 0
         cur = self.lines[-1]
         if len(cur) <= target:
-            cur += blanked[len(cur):target] if self._aligned else " " * (target - len(cur))
+            gap = blanked[len(cur):target] if self._aligned else ""  # keeps tabs; text there was consumed
+            cur += "".join(c if c == "\t" else " " for c in gap)
             cur += " " * (target - len(cur))
         elif cur and (tok.space or cur[-1] + tok.text[0] in _JOINING
                       or (cur[-1] in _WORDLIKE and tok.text[0] in _WORDLIKE)):
