@@ -94,6 +94,7 @@ class Expander:
         self.macros = macros
         self._produced = 0
         self._nesting = 0
+        self._use = ""  # the outermost macro being expanded, for the size limit's message
 
     def expand(self, tokens: list[Token], more: Callable[[], list[Token] | None] | None = None) -> list[Token]:
         """`tokens` with every macro expanded; `more` fetches the next line when a call's arguments go on."""
@@ -109,10 +110,12 @@ class Expander:
             if macro is None or tok.text in tok.hide:
                 if tok.text == "__LINE__" and tok.kind == "id" and macro is None:
                     where = tok.site or tok.span()
-                    out.append(tok.copy(kind="num", text=str(where.line), from_body=tok.site is not None))
+                    out.append(tok.copy(kind="num", text=str(where.line), site=where, from_body=True))
                     continue
                 out.append(tok)
                 continue
+            if tok.site is None:
+                self._use = macro.name
             if macro.params is None:
                 result = self._substitute(macro, tok, [], tok.hide | {macro.name}, None)
             else:
@@ -125,7 +128,7 @@ class Expander:
                 result = self._substitute(macro, tok, args, (tok.hide & rparen.hide) | {macro.name}, rparen)
             self._produced += len(result)
             if self._produced > MAX_EXPANSION_TOKENS:
-                raise EffectError(f"macro expansion too large: expanding '{macro.name}' gives more than "
+                raise EffectError(f"macro expansion too large: this use of '{self._use}' gives more than "
                                   f"{MAX_EXPANSION_TOKENS} tokens", _site(tok, None))
             stack.extend(reversed(result))
         return out
@@ -251,5 +254,5 @@ def _paste(left: Token, right: Token, macro: Macro, site: Span) -> Token:
     kind = single_token_kind(text)
     if kind is None:
         raise EffectError(f"pasting '{left.text}' and '{right.text}' does not give a valid token",
-                          Span(site.source, site.line, site.col, site.length, (macro.note(), *left.notes)))
+                          Span(site.source, site.line, site.col, site.length, left.notes))
     return left.copy(kind=kind, text=text, from_body=True)

@@ -1,9 +1,10 @@
 """The preprocessed text and its map back to the files: every output position to a file, line and column.
 
-Output line k starts with text from one source line (its origin). Text that was not expanded sits at the
-line and column it has in its file, so positions in it map by the origin alone. Everything else (macro
-expansions, and text after an expansion on the same line) is recorded as pieces: where it is in the output,
-and the span it stands for (with "in expansion of macro" notes).
+Output line k starts with text from one source line (its origin). Text up to the first macro use on a line
+sits at the line and column it has in its file, so positions in it map by the origin alone. A macro's
+expansion starts at the column of its use; it and the text after it on that line are recorded as pieces:
+where each token is in the output, and the span it stands for (with "in expansion of macro" notes). Text on
+the lines after a call that spans lines is back at its own columns.
 """
 
 from __future__ import annotations
@@ -111,10 +112,9 @@ class OutputBuilder:
                 self.advance(site.source, site.line)
             target = site.col - 1 if self.origins[-1] == (site.source, site.line) else 0
         cur = self.lines[-1]
-        if len(cur) <= target:
-            gap = blanked[len(cur):target] if self._aligned else ""  # keeps tabs; text there was consumed
-            cur += "".join(c if c == "\t" else " " for c in gap)
-            cur += " " * (target - len(cur))
+        if self._aligned and len(cur) <= target:
+            gap = blanked[len(cur):target]  # keeps tabs; other text there was consumed by a macro call
+            cur += "".join(c if c == "\t" else " " for c in gap) + " " * (target - len(cur) - len(gap))
         elif cur and (tok.space or cur[-1] + tok.text[0] in _JOINING
                       or (cur[-1] in _WORDLIKE and tok.text[0] in _WORDLIKE)):
             cur += " "
