@@ -6,17 +6,17 @@ from __future__ import annotations
 from ..diagnostics import Diagnostics
 from ..ir.module import Effect, Pass, StateValue
 from ..ir.nodes import Program
-from .after_pixel import extend_pixel_shader
-from .chain import Stage, read_chain, reads_specular
 from .epilogue import vertex_epilogue
 from .ignored import warn_ignored_states, warn_unemulated_inputs
+from .pixel.after_pixel import extend_pixel_shader
+from .pixel.chain import Stage, read_chain, reads_specular
+from .pixel.stages import lower_fragment
 from .read import DeviceLike, PassStates
 from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
-from .stages import lower_fragment
 from .states import MAX_STAGES
 from .texcoord import CoordSet, coord_set, has_matrix, matrix_is_identity, transform_count, ttff_span
-from .vertex import build_fixed_vertex
+from .vertex.program import build_fixed_vertex
 
 FFP_FRAGMENT = "ffp_fragment"
 FFP_VERTEX = "ffp_vertex"

@@ -1,19 +1,19 @@
 """The texture-stage chain as data: the active stages of a pass with every state resolved (the "key").
 
 Reading the states once, here, lets the fragment lowering (stages.py) and the fixed-function vertex program
-(vertex.py) agree on which stages run, which of them sample, and with which coordinates.
+(vertex/) agree on which stages run, which of them sample, and with which coordinates.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..diagnostics import EffectError, Span
+from ...diagnostics import EffectError, Span
+from ..read import PassStates
+from ..samplers import StageTexture
+from ..states import ENUMS, MAX_STAGES, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
+from ..texcoord import CoordSet
 from . import ops
-from .read import PassStates
-from .samplers import StageTexture
-from .states import ENUMS, MAX_STAGES, TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
-from .texcoord import CoordSet
 
 TA = ENUMS["TA"]
 SOURCES = {TA[n] for n in ("DIFFUSE", "CURRENT", "TEXTURE", "TFACTOR", "SPECULAR", "TEMP", "CONSTANT")}

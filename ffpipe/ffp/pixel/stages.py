@@ -11,18 +11,18 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..ir.module import ParamRef
-from ..ir.nodes import Assign, Comment, Expr, Program, Sample, Swizzle, Var
-from ..ir.types import FLOAT, FLOAT4, Type, mat, vec
-from . import build as b
+from ...ir.module import ParamRef
+from ...ir.nodes import Assign, Comment, Expr, Program, Sample, Swizzle, Var
+from ...ir.types import FLOAT, FLOAT4, Type, mat, vec
+from .. import build as b
+from ..program_builder import ProgramBuilder, UniformValue
+from ..read import PassStates
+from ..samplers import STAGE_SAMPLER
+from ..states import TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
+from ..texcoord import divisor_component, transform_count, ttff_span
 from . import ops
 from .after_pixel import emit_alpha_test, emit_fog
 from .chain import TA, Stage
-from .program_builder import ProgramBuilder, UniformValue
-from .read import PassStates
-from .samplers import STAGE_SAMPLER
-from .states import TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
-from .texcoord import divisor_component, transform_count, ttff_span
 
 
 @dataclass

@@ -11,9 +11,9 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..ir.nodes import Expr
-from . import build as b
-from .states import ENUMS
+from ...ir.nodes import Expr
+from .. import build as b
+from ..states import ENUMS
 
 
 @dataclass(frozen=True)

@@ -10,14 +10,14 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
-from ..diagnostics import EffectError
-from ..ir.module import ParamRef
-from ..ir.nodes import TRUE, Assign, Comment, Discard, Expr, Program, Var
-from ..ir.types import FLOAT, FLOAT4, Type
-from . import build as b
-from .program_builder import ProgramBuilder, UniformValue
-from .read import PassStates
-from .states import ENUMS, enum_name
+from ...diagnostics import EffectError
+from ...ir.module import ParamRef
+from ...ir.nodes import TRUE, Assign, Comment, Discard, Expr, Program, Var
+from ...ir.types import FLOAT, FLOAT4, Type
+from .. import build as b
+from ..program_builder import ProgramBuilder, UniformValue
+from ..read import PassStates
+from ..states import ENUMS, enum_name
 
 CMP = ENUMS["CMP"]
 # Discard when the alpha test fails: the comparison that is true exactly when `a FUNC ref` is false.
