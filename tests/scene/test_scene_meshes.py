@@ -169,3 +169,36 @@ def test_unreadable_mesh_file_is_a_usage_error_naming_it(tmp_path):
 
 def test_builtin_names_are_case_insensitive():
     assert len(make_mesh("Sphere").indices) == len(make_mesh("sphere").indices)
+
+
+def test_vertex_normals_weight_each_face_by_its_angle_at_the_vertex():
+    from ffpipe.scene.mesh_files import vertex_normals
+
+    # Vertex 0 at the origin: face A = (0, 1, 2) lies in z = 0 with a right angle there, normal +z
+    # (cross((1,0,0), (0,1,0)) = (0,0,1)); face B = (0, 3, 4) lies in x = 0 with a 45 degree angle there,
+    # normal cross((0,1,0), (0,1,1)) = (1, 0, 0). Sum: pi/2 (0,0,1) + pi/4 (1,0,0), i.e. (1, 0, 2) / sqrt(5).
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 1, 0], [0, 1, 1]], dtype=np.float64)
+    f = np.array([[0, 1, 2], [0, 3, 4]])
+    n = vertex_normals(v, f)
+    np.testing.assert_allclose(n[0], np.array([1, 0, 2]) / np.sqrt(5), atol=1e-12)
+    np.testing.assert_allclose(n[1], [0, 0, 1], atol=1e-12)  # on face A only
+    np.testing.assert_allclose(n[4], [1, 0, 0], atol=1e-12)  # on face B only
+    # A degenerate face contributes nothing, and a vertex on no face has a zero normal.
+    lone = vertex_normals(np.vstack([v, [[5, 5, 5]]]), np.array([[0, 1, 1], [0, 1, 2]]))
+    np.testing.assert_allclose(lone[5], [0, 0, 0])
+    np.testing.assert_allclose(lone[0], [0, 0, 1], atol=1e-12)
+
+
+def test_a_mesh_file_keeps_its_own_normals(tmp_path):
+    # The normals in the file point along +x whatever the faces say; D3D's z flip leaves x alone.
+    (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 1 0 0\nvn 1 0 0\nvn 1 0 0\n"
+                                      "f 1//1 2//2 3//3\n")
+    g = make_mesh("tri.obj", base_dir=tmp_path)
+    np.testing.assert_allclose(g.attributes["NORMAL0"], [[1, 0, 0]] * 3)
+
+
+def test_a_mesh_file_without_normals_gets_them_from_its_faces(tmp_path):
+    # Counter-clockwise in the file seen from +z: normal +z, which D3D's z flip makes -z.
+    (tmp_path / "tri.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    g = make_mesh("tri.obj", base_dir=tmp_path)
+    np.testing.assert_allclose(g.attributes["NORMAL0"], [[0, 0, -1]] * 3, atol=1e-6)
