@@ -14,7 +14,6 @@ from .diagnostics import Diagnostics, FfpipeError, UsageError
 from .frame import PIXEL_CENTER_MODES
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_ENV = 0, 1, 2, 3
-EXIT_INTERNAL = 70  # EX_SOFTWARE (sysexits.h): an internal error
 
 
 def _size(text: str) -> tuple[int, int]:
@@ -243,8 +242,6 @@ def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="ffpipe", description=(
         "Direct3D 9 effects and fixed-function texture stages, compiled to GLSL and checked against a "
         "NumPy reference renderer."))
-    top.add_argument("--debug", action="store_true",
-                     help="show the Python traceback of an internal error (a bug in ffpipe) instead of a summary")
     sub = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("demo", help="reproduce the anisotropic-velvet figures (and their verify report)")
@@ -327,14 +324,6 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # the reader (`| head`) left; what was asked is done or moot
         sys.stderr.close()
         return EXIT_OK
-    except Exception as err:  # a bug in ffpipe, never a user's mistake (those are FfpipeErrors)
-        if args.debug:
-            raise
-        _print_warnings(diag)
-        print(f"ffpipe: internal error: {type(err).__name__}: {err}\n"
-              "This is a bug in ffpipe, not in your input. Please report it with the command line and the "
-              "files it read; rerun with --debug to see the traceback.", file=sys.stderr)
-        return EXIT_INTERNAL
     _print_warnings(diag)
     return code
 

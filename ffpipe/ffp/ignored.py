@@ -41,10 +41,14 @@ def _check(states: PassStates, name: str, label: str, sv: StateValue, fixed_vert
     states.diagnostics.warn(f"{label} is not emulated by ffpipe; ignored{note}", sv.span)
 
 
-def warn_ignored_states(states: PassStates, samplers: Iterable[SamplerDecl], fixed_vertex: bool) -> None:
+def warn_ignored_states(states: PassStates, samplers: Iterable[SamplerDecl], fixed_vertex: bool,
+                        consumed: tuple[str, ...] = ()) -> None:
     """Warn for each ignored state the pass sets, and for each one inside the sampler_state objects it
-    binds (`fixed_vertex`: the pass uses the fixed-function vertex stage)."""
+    binds (`fixed_vertex`: the pass uses the fixed-function vertex stage; `consumed`: name prefixes of states
+    the pass's assembly shaders read)."""
     for (name, index), sv in states.pass_.states.items():
+        if consumed and name.startswith(consumed):
+            continue
         d = lookup_state(name)
         label = f"{name}[{index}]" if d is not None and d.indexed and index is not None else name
         _check(states, name, label, sv, fixed_vertex)

@@ -4,13 +4,14 @@ internal constants, fixed-function programs, vertex epilogue)."""
 from __future__ import annotations
 
 from ..diagnostics import Diagnostics
-from ..ir.module import Effect, Pass, StateValue
+from ..ir.module import Effect, Pass, PassShader, StateValue
 from ..ir.nodes import Program
 from .epilogue import vertex_epilogue
 from .ignored import warn_ignored_states, warn_unemulated_inputs
 from .pixel.after_pixel import extend_pixel_shader
 from .pixel.chain import Stage, read_chain, reads_specular
 from .pixel.stages import lower_fragment
+from .program_builder import UniformValue
 from .read import DeviceLike, PassStates
 from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
@@ -22,10 +23,16 @@ FFP_FRAGMENT = "ffp_fragment"
 FFP_VERTEX = "ffp_vertex"
 
 
-def _shader(states: PassStates, name: str, current: Program | None, ffp_name: str) -> Program | None:
-    """The compiled program a pass uses for VertexShader/PixelShader, or None for the fixed function."""
+def _shader(states: PassStates, name: str, current: Program | None, ffp_name: str,
+            constants: dict[str, UniformValue], consumed: list[str]) -> Program | None:
+    """The compiled program a pass uses for VertexShader/PixelShader, or None for the fixed function; an
+    assembly shader (a PassShader) gives its program for this pass and adds the states it reads to
+    `consumed`."""
     sv = states.get(name)
     if sv is not None:
+        if isinstance(sv.value, PassShader):
+            consumed.extend(sv.value.consumes)
+            return sv.value.program_for(states, constants)
         return sv.value if isinstance(sv.value, Program) else None
     if current is not None and current.name != ffp_name:
         # A pass built without the state: record it, so lowering again starts from this program and not
@@ -75,8 +82,9 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: De
     resolver = SamplerResolver(states)
     constants = {k: v for k, v in pass_.constants.items() if not k.startswith("ffp_")}
 
-    vertex = _shader(states, "VertexShader", pass_.vertex, FFP_VERTEX)
-    shader = _shader(states, "PixelShader", pass_.fragment, FFP_FRAGMENT)
+    consumed: list[str] = []
+    vertex = _shader(states, "VertexShader", pass_.vertex, FFP_VERTEX, constants, consumed)
+    shader = _shader(states, "PixelShader", pass_.fragment, FFP_FRAGMENT, constants, consumed)
 
     textures = [resolver.stage(n) for n in range(MAX_STAGES)] if shader is None else []
     stages: list[Stage] = read_chain(states, textures) if shader is None else []
@@ -109,7 +117,7 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: De
         warn_unemulated_inputs(states, fragment)
     if vertex.samplers:
         samplers.update(resolver.program_bindings(vertex))
-    warn_ignored_states(states, resolver.used, fixed_vertex)
+    warn_ignored_states(states, resolver.used, fixed_vertex, tuple(consumed))
 
     pass_.samplers = {k: v for k, v in samplers.items() if v is not None}
     pass_.constants = constants

@@ -26,6 +26,13 @@ SAMPLER_FIELDS = {
 STAGE_SAMPLER = "ffp_stage{}"
 
 
+def stage_index(name: str) -> int | None:
+    """n for a sampler variable named STAGE_SAMPLER.format(n), else None."""
+    prefix = STAGE_SAMPLER.format("")
+    rest = name[len(prefix):]
+    return int(rest) if name.startswith(prefix) and rest.isdigit() else None
+
+
 @dataclass
 class StageTexture:
     """What one sampler index of a pass binds: the texture name (or None), its state, and where it was set."""
@@ -151,6 +158,10 @@ class SamplerResolver:
                 index_of.setdefault(sv.value.name, n)
         out: dict[str, SamplerBinding] = {}
         for var in program.samplers:
+            stage = stage_index(var.name)
+            if stage is not None:  # an assembly shader's s<n> / stage n: the pass's Sampler[n], Texture[n]
+                out[var.name] = self.binding(self.stage(stage))
+                continue
             decl = self.effect.samplers.get(var.name)
             if var.name in index_of:
                 out[var.name] = self.binding(self.stage(index_of[var.name]))

@@ -82,13 +82,27 @@ class SamplerBinding:
     span: Span | None = None
 
 
+class PassShader:
+    """A shader whose program depends on the states of the pass that uses it: D3D9 assembly reads its
+    constant registers and bump matrices from them (`front/asm`). `ffp.lower_pass` asks it for the program
+    of each pass; `consumes` names the state families it reads, which are then not reported as ignored."""
+
+    name: str
+    span: Span | None
+    consumes: tuple[str, ...] = ()
+
+    def program_for(self, states: object, constants: dict) -> Program:
+        """The program under `states` (an `ffp.read.PassStates`); its uniforms' values go into `constants`."""
+        raise NotImplementedError
+
+
 @dataclass
 class StateValue:
     """One resolved state assignment.
 
     `value` is an int (enum/flags, combined with |), bool, float, a tuple of floats (colour as RGBA in [0, 1],
-    matrix row-major), a ParamRef, a Program (`compile ...`), a SamplerDecl (inline `sampler_state`), or None
-    for NULL.
+    matrix row-major), a ParamRef, a Program (`compile ...`), a PassShader (`asm { ... }`), a SamplerDecl
+    (inline `sampler_state`), or None for NULL.
     """
 
     value: object

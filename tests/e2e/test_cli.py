@@ -163,20 +163,3 @@ def test_render_opaque_writes_rgb_as_a_display_shows_it(capsys, tmp_path, velvet
         # the render target's alpha is the lookup's 64 (N.L = 0, off the diagonal); RGB is the same either way
         assert a.getpixel((16, 16))[3] == 64
         assert a.getpixel((16, 16))[:3] == b.getpixel((16, 16))
-
-
-def test_an_internal_error_is_summarised_with_exit_code_70_and_shown_whole_with_debug(capsys, tmp_path,
-                                                                                    velvet_path, monkeypatch):
-    # A stand-in bug inside the command (the guard exists for errors nobody has found yet).
-    from ffpipe import api
-
-    def broken(*args, **kwargs):
-        raise ZeroDivisionError("division by zero in a place that should never divide")
-
-    monkeypatch.setattr(api, "compile_effect", broken)
-    assert main(["compile", str(velvet_path), "-o", str(tmp_path)]) == 70
-    err = capsys.readouterr().err
-    assert err.startswith("ffpipe: internal error: ZeroDivisionError: division by zero in a place")
-    assert "Traceback" not in err and "--debug" in err
-    with pytest.raises(ZeroDivisionError):
-        main(["--debug", "compile", str(velvet_path), "-o", str(tmp_path)])

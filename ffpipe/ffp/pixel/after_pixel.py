@@ -25,7 +25,8 @@ _FAIL = {CMP["LESS"]: ">=", CMP["EQUAL"]: "!=", CMP["LESSEQUAL"]: ">", CMP["GREA
          CMP["NOTEQUAL"]: "==", CMP["GREATEREQUAL"]: "<"}
 
 MARKER = "ffp after the pixel shader: fog and alpha test"
-_PROFILE = re.compile(r"compile\s+([A-Za-z0-9_]+)", re.IGNORECASE)
+# `compile ps_2_0 main()`, or an assembly block's version: `asm { ps_3_0 ...` (`ps.1.1` spelled with dots).
+_PROFILE = re.compile(r"(?:compile\s+|asm\s*\{(?:\s|//[^\n]*|;[^\n]*)*)([A-Za-z0-9_.]+)", re.IGNORECASE)
 
 
 def emit_fog(states: PassStates, f: ProgramBuilder, vertex_outputs: dict[str, Type],
@@ -77,7 +78,7 @@ def shader_profile(program: Program) -> str | None:
     lines = span.source.text.splitlines(keepends=True)
     offset = sum(len(line) for line in lines[: span.line - 1]) + span.col - 1
     match = _PROFILE.match(span.source.text, offset)
-    return match.group(1).lower() if match else None
+    return match.group(1).lower().replace(".", "_") if match else None
 
 
 def fog_applies(program: Program) -> bool:

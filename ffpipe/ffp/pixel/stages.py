@@ -204,33 +204,10 @@ class StageLowering:
         return uv, "plain"
 
     def perturbation(self, bump: Bump) -> Expr:
-        """(du, dv) of the bump texel times the bump stage's BumpEnvMat (row vector): u + M00 du + M10 dv."""
-        t = b.ref(bump.texel)
-        du = b.div(b.sub(b.mul(b.swz(t, "x"), 255.0), 128.0), 127.0)
-        dv = b.div(b.sub(b.mul(b.swz(t, "y"), 255.0), 128.0), 127.0)
-        return b.matmul(b.float2(du, dv), bump.matrix)
+        return bump_offset(b.ref(bump.texel), bump.matrix)
 
     def bump_uniforms(self, st: Stage) -> tuple[Expr, tuple[Expr, Expr] | None]:
-        n = st.index
-        entries = [self.states.number_or_ref(f"BumpEnvMat{ij}", n) for ij in ("00", "01", "10", "11")]
-        if all(isinstance(e, float) for e in entries):
-            matrix: Expr = b.ref(self.f.uniform(f"ffp_bumpenvmat{n}", mat(2, 2), tuple(entries)))  # type: ignore[arg-type]
-        else:
-            # A parameter can stand for one entry only: give each entry its own uniform.
-            parts = [b.ref(self.f.scalar_uniform(f"ffp_bumpenvmat{n}_{ij}", e))
-                     for ij, e in zip(("00", "01", "10", "11"), entries, strict=True)]
-            matrix = b.construct(mat(2, 2), *parts)
-        if st.color.op != ops.BUMPENVMAPLUMINANCE:
-            return matrix, None
-        scale = self.states.number_or_ref("BumpEnvLScale", n)
-        offset = self.states.number_or_ref("BumpEnvLOffset", n)
-        if isinstance(scale, float) and isinstance(offset, float):
-            lum = b.ref(self.f.uniform(f"ffp_bumpenvl{n}", vec(2), (scale, offset)))
-            scale_e, offset_e = b.swz(lum, "x"), b.swz(lum, "y")
-        else:
-            scale_e = b.ref(self.f.scalar_uniform(f"ffp_bumpenvl{n}_scale", scale))
-            offset_e = b.ref(self.f.scalar_uniform(f"ffp_bumpenvl{n}_offset", offset))
-        return matrix, (scale_e, offset_e)
+        return bump_uniforms(self.states, self.f, st.index, st.color.op == ops.BUMPENVMAPLUMINANCE)
 
     # -- the chain -------------------------------------------------------------------------------------------
 
@@ -321,6 +298,39 @@ class StageLowering:
         self.f.emit(Assign(out, self.current()))
         if not self._cur_written:
             self.f.program.locals.remove(self.cur)
+
+
+def bump_offset(texel: Expr, matrix: Expr) -> Expr:
+    """(du, dv) of a bump texel times a BumpEnvMat (row vector): u + M00 du + M10 dv. The RGBA8 texel is read
+    as the signed pair a bump-map format holds: (255 x - 128) / 127."""
+    du = b.div(b.sub(b.mul(b.swz(texel, "x"), 255.0), 128.0), 127.0)
+    dv = b.div(b.sub(b.mul(b.swz(texel, "y"), 255.0), 128.0), 127.0)
+    return b.matmul(b.float2(du, dv), matrix)
+
+
+def bump_uniforms(states: PassStates, f: ProgramBuilder, n: int, luminance: bool,
+                  prefix: str = "ffp_") -> tuple[Expr, tuple[Expr, Expr] | None]:
+    """Stage n's BumpEnvMat as a float2x2 expression over uniforms (and BumpEnvLScale/LOffset when
+    `luminance`); the uniforms are named `<prefix>bumpenvmat<n>`, ... and take the states' values."""
+    entries = [states.number_or_ref(f"BumpEnvMat{ij}", n) for ij in ("00", "01", "10", "11")]
+    if all(isinstance(e, float) for e in entries):
+        matrix: Expr = b.ref(f.uniform(f"{prefix}bumpenvmat{n}", mat(2, 2), tuple(entries)))  # type: ignore[arg-type]
+    else:
+        # A parameter can stand for one entry only: give each entry its own uniform.
+        parts = [b.ref(f.scalar_uniform(f"{prefix}bumpenvmat{n}_{ij}", e))
+                 for ij, e in zip(("00", "01", "10", "11"), entries, strict=True)]
+        matrix = b.construct(mat(2, 2), *parts)
+    if not luminance:
+        return matrix, None
+    scale = states.number_or_ref("BumpEnvLScale", n)
+    offset = states.number_or_ref("BumpEnvLOffset", n)
+    if isinstance(scale, float) and isinstance(offset, float):
+        lum = b.ref(f.uniform(f"{prefix}bumpenvl{n}", vec(2), (scale, offset)))
+        scale_e, offset_e = b.swz(lum, "x"), b.swz(lum, "y")
+    else:
+        scale_e = b.ref(f.scalar_uniform(f"{prefix}bumpenvl{n}_scale", scale))
+        offset_e = b.ref(f.scalar_uniform(f"{prefix}bumpenvl{n}_offset", offset))
+    return matrix, (scale_e, offset_e)
 
 
 def lower_fragment(states: PassStates, stages: list[Stage], constants: dict[str, UniformValue],

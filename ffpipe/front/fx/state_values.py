@@ -22,7 +22,7 @@ _KIND_WORDS = {
     S.MATRIX: "a matrix ({16 numbers} or float4x4(...))",
     S.TEXTURE: "a texture (<T>)",
     S.SAMPLER: "a sampler ((S) or sampler_state {...})",
-    S.SHADER: "a shader (compile ... or NULL)",
+    S.SHADER: "a shader (compile ..., asm { ... } or NULL)",
 }
 
 
