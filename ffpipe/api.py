@@ -55,9 +55,9 @@ def pass_label(technique: Technique, pass_: Pass) -> str:
 
 
 def select(effect: Effect, technique: str | None, pass_name: str | None) -> Iterator[tuple[Technique, list[Pass]]]:
-    """The techniques (one, or all) and their passes (one, or all) a command works on."""
-    first = pick_technique(effect, technique)  # the UsageError for a missing technique
-    for tech in effect.techniques if technique is None else [first]:
+    """The techniques (the one named, or all valid ones) and their passes (one, or all) a command works on."""
+    first = pick_technique(effect, technique)  # the error for a missing or invalid technique
+    for tech in [t for t in effect.techniques if t.error is None] if technique is None else [first]:
         passes = tech.passes
         if pass_name is not None:
             passes = [p for p in tech.passes if pass_label(tech, p) == pass_name]

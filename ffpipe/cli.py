@@ -95,9 +95,11 @@ def _options(args: argparse.Namespace) -> api.RenderOptions:
 
 
 def _load(args: argparse.Namespace, diag: Diagnostics):
-    from .load import load
+    from .load import load, report_invalid_techniques
 
-    return load(args.effect, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
+    effect = load(args.effect, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
+    report_invalid_techniques(effect, diag, getattr(args, "technique", None))
+    return effect
 
 
 def _save_png(image, path: Path, opaque: bool = False) -> None:

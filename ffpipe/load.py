@@ -6,7 +6,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from . import ffp, front
-from .diagnostics import Diagnostics, UsageError
+from .diagnostics import Diagnostics, EffectError, Span, UsageError
 from .ir import validate
 from .ir.module import Effect
 
@@ -42,10 +42,25 @@ def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:
         if texture.function is not None:
             validate.validate_program(texture.function)
     for technique in effect.techniques:
+        if technique.error is not None:  # the front end found it invalid
+            continue
         # Each pass sits on the states the passes before it set (D3DX resets nothing between passes).
         device = ffp.DEFAULT_DEVICE
-        for pass_ in technique.passes:
-            ffp.lower_pass(effect, pass_, diag, device)
-            validate.validate_pass(pass_)  # validates the vertex and fragment programs first
-            device = device.with_states(pass_.states)
-    return effect
+        try:
+            for pass_ in technique.passes:
+                ffp.lower_pass(effect, pass_, diag, device)
+                validate.validate_pass(pass_)  # validates the vertex and fragment programs first
+                device = device.with_states(pass_.states)
+        except EffectError as err:  # one invalid technique does not sink the file (D3DX ValidateTechnique)
+            technique.error = err
+    return effect.require_valid_techniques() if diag.strict else effect
+
+
+def report_invalid_techniques(effect: Effect, diag: Diagnostics, named: str | None = None) -> None:
+    """Warn once per invalid technique, quoting its located error, except the one the user `named` (selecting
+    it raises that error). (Under --strict, `lower_effect` has already raised the first one.)"""
+    for technique in effect.techniques:
+        if technique.error is None or technique.name == named:
+            continue
+        diag.warn(f"technique '{technique.name}' is invalid: {technique.error.render()}",
+                  Span(effect.source, 0, 0))

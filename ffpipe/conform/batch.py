@@ -106,7 +106,8 @@ def tiles_geometry(count: int, columns: int, rows: int) -> Geometry:
 
 def build_batch(cases: list[Case], diagnostics: Diagnostics | None = None) -> Batch:
     """Lower every case of a batch (they must share a batch key) and bind one frame that draws them all."""
-    effect = load_text(batch_effect_text(cases), "<conform>", diagnostics=diagnostics or Diagnostics())
+    effect = load_text(batch_effect_text(cases), "<conform>",
+                       diagnostics=diagnostics or Diagnostics()).require_valid_techniques()
     passes = [t.passes[0] for t in effect.techniques]
     fragment, _ = merge_fragments(passes)
     first = passes[0]

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..diagnostics import Source, Span
+from ..diagnostics import EffectError, Source, Span
 from .nodes import Program
 from .types import Type
 
@@ -144,10 +144,18 @@ class Pass:
 
 @dataclass
 class Technique:
+    """A technique and its passes. `error` is set when a pass fails to compile, lower or validate (D3DX's
+    ValidateTechnique fails): the technique is kept, so tools can list it, but is never drawn."""
+
     name: str
     passes: list[Pass] = field(default_factory=list)
     annotations: dict[str, object] = field(default_factory=dict)
     span: Span | None = None
+    error: EffectError | None = None
+
+    @property
+    def valid(self) -> bool:
+        return self.error is None
 
 
 @dataclass
@@ -161,6 +169,14 @@ class Effect:
     @property
     def path(self) -> str:
         return self.source.path
+
+    def require_valid_techniques(self) -> Effect:
+        """The effect itself, or the error of its first invalid technique raised (for callers that want every
+        technique to work, as before D3DX validated techniques one by one)."""
+        for t in self.techniques:
+            if t.error is not None:
+                raise t.error
+        return self
 
     def technique(self, name: str | None) -> Technique:
         """By name (case-sensitive), or the first when name is None; KeyError when absent."""

@@ -28,16 +28,25 @@ def technique_label(effect: Effect, technique: Technique) -> str:
 
 
 def pick_technique(effect: Effect, name: str | None) -> Technique:
-    """A technique by label (see `technique_label`; the first when None); UsageError listing the labels."""
+    """A technique by label (see `technique_label`; the first valid one when None, as D3DX's
+    FindNextValidTechnique); UsageError listing the labels, or the located error of an invalid technique."""
     in_file = Span(effect.source, 0, 0)  # the message names the file, with no line of its own
     if not effect.techniques:
         raise UsageError("the effect has no technique", in_file)
     if name is None:
-        return effect.techniques[0]
+        valid = [t for t in effect.techniques if t.error is None]
+        if not valid:
+            raise EffectError("the effect has no valid technique", in_file, notes=[
+                f"technique '{t.name}' is invalid: {t.error.render().splitlines()[0]}"
+                for t in effect.techniques if t.error is not None])
+        return valid[0]
     labels = [technique_label(effect, t) for t in effect.techniques]
     if name not in labels:
         raise UsageError(f"no technique '{name}'; available: {', '.join(labels)}", in_file)
-    return effect.techniques[labels.index(name)]
+    technique = effect.techniques[labels.index(name)]
+    if technique.error is not None:
+        raise technique.error
+    return technique
 
 
 def with_default_colors(geometry: Geometry, passes: Iterable[Pass]) -> Geometry:

@@ -22,7 +22,7 @@ def parse(text: str, diagnostics: Diagnostics | None = None, path: str = "t.fx")
 def error(text: str, path: str = "t.fx") -> str:
     """The rendered message of the EffectError that parsing `text` raises."""
     with pytest.raises(EffectError) as info:
-        parse_text(text, path, Diagnostics())
+        parse_text(text, path, Diagnostics()).require_valid_techniques()
     return info.value.render()
 
 

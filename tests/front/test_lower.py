@@ -371,7 +371,8 @@ def test_static_initializer_is_evaluated_once_and_warns_once():
 
 def test_strict_diagnostics_turn_the_truncation_warning_into_an_error():
     with pytest.raises(EffectError, match="implicit truncation of float4 to float3"):
-        parse(vertex_effect("    float3 v = p;\n    return float4(v, 1);"), Diagnostics(strict=True))
+        parse(vertex_effect("    float3 v = p;\n    return float4(v, 1);"),
+              Diagnostics(strict=True)).require_valid_techniques()
 
 
 def test_ternary_comparison_and_logic_types():
@@ -485,7 +486,7 @@ def test_a_loop_with_a_non_constant_bound_is_an_error():
     with pytest.raises(EffectError, match="the condition of a for loop must be constant"):
         parse(
             vertex_effect("    float4 acc = 0;\n    for (int i = 0; i < p.x; i++) acc += p;\n    return acc;")
-        )
+        ).require_valid_techniques()
 
 
 def test_increment_statement_outside_a_loop():

@@ -21,7 +21,7 @@ float4 ps() : COLOR { return Tint; }
 
 
 def states_of(body: str, globals_: str = GLOBALS) -> dict:
-    effect = parse(globals_ + "technique T { pass P {\n" + body + "\n} }\n")
+    effect = parse(globals_ + "technique T { pass P {\n" + body + "\n} }\n").require_valid_techniques()
     return {k: v.value for k, v in effect.techniques[0].passes[0].states.items()}
 
 

@@ -82,7 +82,7 @@ def test_parse_file_dispatches_on_the_extension(tmp_path):
 
 def error(text: str) -> str:
     with pytest.raises(EffectError) as info:
-        parse_yaml(text, "e.yaml")
+        parse_yaml(text, "e.yaml").require_valid_techniques()
     return info.value.render()
 
 

@@ -291,10 +291,16 @@ class EffectLowerer:
     # ------------------------------------------------------------ techniques
 
     def _technique(self, tech: ast.TechniqueDef, index: int) -> Technique:
+        """One technique; an error inside it (a pass's states or the shaders it compiles) makes it invalid,
+        as D3DX's ValidateTechnique does, instead of failing the file."""
         name = tech.name if tech.name is not None else f"technique{index}"
-        technique = Technique(name, annotations=self._annotations(tech.annotations), span=tech.span)
-        for i, p in enumerate(tech.passes):
-            technique.passes.append(self._pass(p, i, name))
+        technique = Technique(name, span=tech.span)
+        try:
+            technique.annotations = self._annotations(tech.annotations)
+            for i, p in enumerate(tech.passes):
+                technique.passes.append(self._pass(p, i, name))
+        except EffectError as err:
+            technique.error = err
         return technique
 
     def _pass(self, p: ast.PassDef, index: int, technique: str) -> Pass:
