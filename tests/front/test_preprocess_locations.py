@@ -16,7 +16,7 @@ VS = ("float4x4 WVP : WORLDVIEWPROJECTION;\n"
 
 def rendered(path, **options) -> str:
     with pytest.raises(EffectError) as info:
-        load(path, **options)
+        load(path, **options).require_valid_techniques()
     return info.value.render()
 
 
