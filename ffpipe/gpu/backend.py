@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..back.glsl import GlslPass, conventions, emit_pass
+from ..back.glsl.emit import Shading
 from ..diagnostics import FfpipeError
 from ..frame import LINES, POINTS, TRIANGLES, DrawPass, Frame, TextureImage, half_pixel_offset
 from ..ir.module import Pass, SamplerState
@@ -36,15 +37,16 @@ class _Runtime:
         self._framebuffers: dict[tuple[int, int], Any] = {}
         self._glsl: OrderedDict[tuple, tuple[Any, Any, GlslPass]] = OrderedDict()
 
-    def glsl_for(self, pass_: Pass) -> GlslPass:
-        """The pass's GLSL, emitted once per (vertex, fragment) program pair: lowered programs are not changed
-        after lowering. The key holds the emitter too, so a replaced `emit_pass` (tests do) emits afresh."""
-        key = (emit_pass, pass_.name, id(pass_.vertex), id(pass_.fragment))
+    def glsl_for(self, pass_: Pass, primitive: str = TRIANGLES) -> GlslPass:
+        """The pass's GLSL, emitted once per (vertex, fragment) program pair and `Shading` (the primitive kind
+        and the flat/sprite states the declarations depend on): lowered programs are not changed after
+        lowering. The key holds the emitter too, so a replaced `emit_pass` (tests do) emits afresh."""
+        key = (emit_pass, pass_.name, id(pass_.vertex), id(pass_.fragment), Shading.of(pass_, primitive))
         hit = self._glsl.get(key)
         if hit is not None and hit[0] is pass_.vertex and hit[1] is pass_.fragment:
             self._glsl.move_to_end(key)
             return hit[2]
-        glsl = emit_pass(pass_, TARGET)
+        glsl = emit_pass(pass_, TARGET, primitive)
         self._glsl[key] = (pass_.vertex, pass_.fragment, glsl)  # holding the programs keeps their ids unique
         if len(self._glsl) > _GLSL_CACHE_SIZE:
             self._glsl.popitem(last=False)
@@ -122,7 +124,7 @@ class GpuBackend:
 
     def _draw(self, rt: _Runtime, fbo: Any, mesh: MeshBuffers, draw: DrawPass,
               half: tuple[np.float32, np.float32], uploaded: dict[int, Any]) -> None:
-        glsl = rt.glsl_for(draw.pass_)
+        glsl = rt.glsl_for(draw.pass_, mesh.geometry.primitive)
         program = rt.programs.get(glsl.vertex, glsl.fragment)
         _set_uniforms(program, glsl, draw, half, fbo.size)
         self._bind_samplers(rt, program, glsl, draw, uploaded)
@@ -181,3 +183,7 @@ def _set_uniforms(program: Any, glsl: GlslPass, draw: DrawPass, half: tuple[np.f
     member = program.get(conventions.VIEWPORT_UNIFORM, None)
     if member is not None:
         member.value = tuple(float(n) for n in size)
+    member = program.get(glsl.point_size, None) if glsl.point_size else None
+    if member is not None:
+        render = draw.pass_.render
+        member.value = (float(render.point_size), float(render.point_size_min), float(render.point_size_max))

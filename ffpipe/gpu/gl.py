@@ -1,5 +1,6 @@
-"""The few raw GL entry points moderngl does not wrap (mirror address modes, LOD state, blend colour),
-loaded through eglGetProcAddress so they dispatch to the current EGL context."""
+"""The few raw GL entry points moderngl does not wrap (mirror address modes, LOD state, blend colour, the
+point-sprite coordinate origin), loaded through eglGetProcAddress so they dispatch to the current EGL
+context."""
 
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ TEXTURE_BORDER_COLOR = 0x1004
 TEXTURE_MIN_LOD, TEXTURE_MAX_LOD = 0x813A, 0x813B
 TEXTURE_BASE_LEVEL, TEXTURE_MAX_LEVEL = 0x813C, 0x813D
 TEXTURE_LOD_BIAS = 0x8501
+POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT = 0x8CA0, 0x8CA2
 NO_ERROR = 0
 
 _u, _i, _f = ctypes.c_uint, ctypes.c_int, ctypes.c_float
@@ -25,6 +27,7 @@ _SIGNATURES = {
     "glSamplerParameterfv": (None, _u, _u, ctypes.POINTER(_f)),
     "glTexParameteri": (None, _u, _u, _i),
     "glBlendColor": (None, _f, _f, _f, _f),
+    "glPointParameteri": (None, _u, _i),
     "glGetError": (_u,),
 }
 

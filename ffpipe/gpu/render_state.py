@@ -6,7 +6,7 @@ from typing import Any
 
 from ..back.glsl import conventions
 from ..ir.module import RenderState
-from .gl import GL
+from .gl import GL, POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT
 
 # moderngl spells depth functions as operators.
 _DEPTH_FUNC_TEXT = {0x0200: "0", 0x0201: "<", 0x0202: "==", 0x0203: "<=", 0x0204: ">", 0x0205: "!=",
@@ -39,6 +39,12 @@ def apply(ctx: Any, gl: GL, fbo: Any, state: RenderState) -> None:
     else:
         ctx.disable(moderngl.BLEND)
     fbo.color_mask = conventions.color_mask(state.color_write)
+    # Points take their size from the vertex shader; lines are one pixel wide; flat colours come from the
+    # first vertex of a primitive, D3D9's provoking vertex (GL's default is the last).
+    ctx.enable(moderngl.PROGRAM_POINT_SIZE)
+    ctx.line_width = 1.0
+    ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION if state.flat_shading else moderngl.LAST_VERTEX_CONVENTION
+    gl.glPointParameteri(POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT)
     fbo.use()  # moderngl applies the framebuffer's masks when it binds it
 
 

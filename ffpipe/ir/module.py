@@ -123,6 +123,13 @@ class RenderState:
     blend_op: int = 1
     blend_factor: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
     color_write: int = 0xF
+    # Points: the size (pixels) when the vertex program writes no PSIZE, the clamp every size goes through,
+    # and PointSpriteEnable (texture coordinates run over the point's square).
+    point_size: float = 1.0
+    point_size_min: float = 1.0
+    point_size_max: float = 64.0
+    point_sprite: bool = False
+    flat_shading: bool = False  # ShadeMode = FLAT: COLORn take the provoking (first) vertex's values
 
 
 @dataclass

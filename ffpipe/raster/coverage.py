@@ -4,6 +4,10 @@ Rule (spec.md section 5): in the snapped frame pixel (i, j) is the point (256 i,
 triangle the edge a -> b has `e = xd*(Y - ya) - yd*(X - xa)`; a pixel is inside when every `e > 0`, or `e == 0`
 on an edge that owns it (horizontal: `xd >= 0`; otherwise `yd <= 0`).
 
+The same test covers any convex polygon given counter-clockwise: llvmpipe rasterizes points as squares and
+lines as parallelograms with these very edge functions and ownership rules (`raster/points.py`,
+`raster/lines.py` build those polygons; `rasterize_polygons` covers them).
+
 Triangles are grouped by the size of their quad-aligned bounding box, and each group's edge functions are
 evaluated on its bounding-box grids in one NumPy expression; there is no loop per triangle or per pixel.
 """
@@ -26,7 +30,8 @@ _CLASSES = np.array([1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256
 
 @dataclass
 class Quads:
-    """Every 2x2 quad that a triangle touches: `tri` (Q,) index into the Setup (ascending), quad origin `x`,
+    """Every 2x2 quad that a primitive touches: `tri` (Q,) the primitive's index (into a Setup's triangles,
+    or a point or line setup; ascending), quad origin `x`,
     `y` (Q,) (even GL window pixel coordinates, y up), `mask` (Q, 4) coverage of pixels (x, y), (x+1, y),
     (x, y+1), (x+1, y+1). Uncovered pixels of a quad are helper invocations."""
 
@@ -46,9 +51,9 @@ def quad_pixels(quads: Quads) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _edges(fixed: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Per triangle and edge: start point, direction (xd, yd) and the tie bias (0 on owning edges, else -1)."""
+    """Per polygon and edge: start point, direction (xd, yd) and the tie bias (0 on owning edges, else -1)."""
     a = fixed
-    b = np.roll(fixed, -1, axis=1)  # edges v0->v1, v1->v2, v2->v0
+    b = np.roll(fixed, -1, axis=1)  # edges v0->v1, v1->v2, ..., v[n-1]->v0
     xd = b[:, :, 0] - a[:, :, 0]
     yd = b[:, :, 1] - a[:, :, 1]
     own = np.where(yd == 0, xd >= 0, yd <= 0)
@@ -61,7 +66,13 @@ def _size_class(n: np.ndarray) -> np.ndarray:
 
 def rasterize(setup: Setup, width: int, height: int) -> Quads:
     """All quads with at least one covered pixel, for every triangle of `setup`, in primitive order."""
-    fixed = setup.fixed
+    return rasterize_polygons(setup.fixed, width, height)
+
+
+def rasterize_polygons(fixed: np.ndarray, width: int, height: int) -> Quads:
+    """The touched quads of convex polygons `fixed` (T, n, 2) int64, counter-clockwise in the snapped frame
+    (GL window, y up), in primitive order; `Quads.tri` indexes the polygons. A clockwise (inverted) polygon
+    covers nothing."""
     if fixed.shape[0] == 0:
         return _empty()
     lo = fixed.min(axis=1)
@@ -107,8 +118,8 @@ def rasterize(setup: Setup, width: int, height: int) -> Quads:
 def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step_x: np.ndarray,
                      step_y: np.ndarray, qx0: np.ndarray, qy0: np.ndarray, width: int,
                      height: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The touched quads of triangles `members`, whose grids are gy x gx quads: (tri, x, y, mask), in
-    (triangle, row, column) order within a triangle (the caller sorts by triangle, stably).
+    """The touched quads of polygons `members`, whose grids are gy x gx quads: (tri, x, y, mask), in
+    (polygon, row, column) order within a polygon (the caller sorts by polygon, stably).
 
     The edge value at sample (i, j) of the grid is `e0 + step_y * j + step_x * i`, so `e >= 0` is the
     comparison of a per-row term with a per-column term: `e0 + step_y * j >= -(step_x * i)`. Comparing the two
@@ -118,8 +129,9 @@ def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step
     di = np.arange(2 * gx, dtype=np.int64)
     dj = np.arange(2 * gy, dtype=np.int64)
     ox, oy = qx0[members], qy0[members]
-    rows = [e0[members, k][:, None] + step_y[members, k][:, None] * dj[None, :] for k in range(3)]  # (m, 2gy)
-    cols = [-(step_x[members, k][:, None] * di[None, :]) for k in range(3)]  # (m, 2gx)
+    edges = range(e0.shape[1])
+    rows = [e0[members, k][:, None] + step_y[members, k][:, None] * dj[None, :] for k in edges]  # (m, 2gy)
+    cols = [-(step_x[members, k][:, None] * di[None, :]) for k in edges]  # (m, 2gx)
     on_screen: tuple[np.ndarray, np.ndarray] | None = ((oy[:, None] + dj) < height, (ox[:, None] + di) < width)
     if on_screen[0].all() and on_screen[1].all():
         on_screen = None
@@ -135,7 +147,7 @@ def _rasterize_group(members: np.ndarray, gx: int, gy: int, e0: np.ndarray, step
     scratch = np.empty(shape, dtype=bool)
     for c, (dx, dy) in enumerate(zip(QUAD_DX.tolist(), QUAD_DY.tolist(), strict=True)):
         out = corners[c]
-        for k in range(3):
+        for k in edges:
             np.greater_equal(_rows(rows[k], dy, minor), _cols(cols[k], dx, minor), out=out if k == 0 else scratch)
             if k:
                 out &= scratch

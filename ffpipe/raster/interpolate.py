@@ -6,6 +6,8 @@ texture coordinates usable for derivatives.
 
 Everything that depends only on the triangle (its float64 window frame, depth, 1/w and corner varyings) is
 set up once per draw in `Planes`; per invocation only the pixel-dependent arithmetic runs, on 1-D arrays.
+Points and lines use the same tables with degenerate frames (`make_planes`; see `raster/points.py` and
+`raster/lines.py`). Flat columns (ShadeMode FLAT colours) take their provoking vertex's value unchanged.
 """
 
 from __future__ import annotations
@@ -24,7 +26,8 @@ class Planes:
     """Per triangle of a Setup (T,): vertex 0's window position `x0`, `y0`, the edge vectors to vertices 1
     and 2, the doubled area (never 0), all float64; window depth `z` and `inv_w` (3, T) float64; the corner
     varyings `corners` (3, K, T) float32, so that each channel interpolates as a 1-D array (long NumPy loops;
-    rows of K = 2 or 4 values would make every loop tiny)."""
+    rows of K = 2 or 4 values would make every loop tiny); `flat` (K,) bool marks the channels that every
+    pixel reads from corner 0 unchanged (which then holds the provoking vertex's value)."""
 
     x0: np.ndarray
     y0: np.ndarray
@@ -36,24 +39,41 @@ class Planes:
     z: np.ndarray
     inv_w: np.ndarray
     corners: np.ndarray
+    flat: np.ndarray
 
 
-def planes(setup: Setup, varyings: np.ndarray | None = None) -> Planes:
+def planes(setup: Setup, varyings: np.ndarray | None = None, provoking: np.ndarray | None = None,
+           flat: np.ndarray | None = None) -> Planes:
     """Set up every triangle's interpolation once; `varyings` is the vertex pool's (P, K) table (None: no
-    varyings, K = 0)."""
+    varyings, K = 0); `provoking` (T,) the pool vertex whose values the `flat` (K,) channels take."""
     win = setup.window.astype(F64)  # (T, 3, 2)
     x0, y0 = win[:, 0, 0], win[:, 0, 1]
     dx1, dy1 = win[:, 1, 0] - x0, win[:, 1, 1] - y0
     dx2, dy2 = win[:, 2, 0] - x0, win[:, 2, 1] - y0
     area = dx1 * dy2 - dx2 * dy1
     area = np.where(area == 0.0, 1e-30, area)  # float area can vanish where the snapped one did not
+    return make_planes((x0, y0, dx1, dy1, dx2, dy2, area), setup.depth, setup.inv_w, setup.vertices, varyings,
+                       provoking, flat)
+
+
+def make_planes(frame: tuple[np.ndarray, ...], depth: np.ndarray, inv_w: np.ndarray, vertices: np.ndarray,
+                varyings: np.ndarray | None, provoking: np.ndarray | None = None,
+                flat: np.ndarray | None = None) -> Planes:
+    """Planes from a window frame (x0, y0, dx1, dy1, dx2, dy2, area) of (T,) float64 arrays, per-corner
+    depth and 1/w (T, 3) and the pool vertices (T, 3) whose varyings the corners take."""
+    count = vertices.shape[0]
+    k = 0 if varyings is None else varyings.shape[1]
     if varyings is None:
-        corners = np.zeros((3, 0, setup.vertices.shape[0]), dtype=np.float32)
+        corners = np.zeros((3, 0, count), dtype=np.float32)
     else:
         table = np.ascontiguousarray(varyings.T, dtype=np.float32)  # (K, P)
-        corners = np.stack([np.take(table, setup.vertices[:, k], axis=1) for k in range(3)])
-    return Planes(x0, y0, dx1, dy1, dx2, dy2, area, np.ascontiguousarray(setup.depth.T, dtype=F64),
-                  np.ascontiguousarray(setup.inv_w.T, dtype=F64), corners)
+        corners = np.stack([np.take(table, vertices[:, c], axis=1) for c in range(3)])
+    flat_columns = np.zeros(k, dtype=bool) if flat is None else np.asarray(flat, dtype=bool)
+    if provoking is not None and flat_columns.any():
+        corners[0][flat_columns] = np.take(table[flat_columns], provoking, axis=1)
+    frame64 = tuple(np.asarray(a, dtype=F64) for a in frame)
+    return Planes(*frame64, np.ascontiguousarray(np.asarray(depth).T, dtype=F64),
+                  np.ascontiguousarray(np.asarray(inv_w).T, dtype=F64), corners, flat_columns)
 
 
 def _weights(p: Planes, tri: np.ndarray, px: np.ndarray, py: np.ndarray) -> tuple[np.ndarray, np.ndarray,
@@ -85,6 +105,9 @@ def interpolate_at(p: Planes, tri: np.ndarray, px: np.ndarray,
         w = [(q / total).astype(np.float32) for q in (q0, q1, q2)]
     values = np.empty((tri.size, p.corners.shape[1]), dtype=np.float32)
     for k in range(p.corners.shape[1]):
+        if p.flat[k]:
+            values[:, k] = np.take(p.corners[0, k], tri)
+            continue
         c0, c1, c2 = (np.take(p.corners[v, k], tri) for v in range(3))
         channel = w[0] * c0
         channel += w[1] * c1

@@ -1,9 +1,9 @@
 """The interpreter back end: a Frame drawn by the NumPy evaluator and the reference rasterizer.
 
 Per pass: vertex program over all vertices -> half-pixel offset -> clip -> setup/cull -> coverage in 2x2 quads
--> interpolation -> fragment program over the covered pixels (over whole quads, helpers included, when a
-sampler needs derivatives) -> discard -> depth test and blending in primitive order. Shares nothing with the
-GLSL path but the IR.
+(triangles, lines or points: `raster.assemble`) -> interpolation -> fragment program over the covered pixels
+(over whole quads, helpers included, when a sampler needs derivatives) -> discard -> depth test and blending
+in primitive order. Shares nothing with the GLSL path but the IR.
 """
 
 from __future__ import annotations
@@ -16,15 +16,14 @@ import numpy as np
 
 from ..back.numpy import evaluate
 from ..diagnostics import UsageError
-from ..frame import TRIANGLES, DrawPass, Frame, Geometry, half_pixel_offset
+from ..frame import POINTS, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir import nodes as ir
-from ..ir.module import Pass
-from .clip import Clipped, clip_triangles, to_gl_depth
-from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels, rasterize
-from .interpolate import Planes, interpolate_at, planes
+from .assemble import Rasterized, rasterize_draw
+from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels
+from .interpolate import interpolate_at
 from .merge import Target, merge
+from .points import point_sizes, sprite_coords
 from .sampler import bound_sampler, make_sample_fn, sample_fn
-from .setup import Setup, setup_triangles
 
 F32 = np.float32
 T = TypeVar("T")
@@ -95,20 +94,28 @@ class InterpBackend:
         if pass_.vertex is None or pass_.fragment is None:
             missing = "vertex" if pass_.vertex is None else "fragment"
             raise UsageError(f"pass '{pass_.name}' has no {missing} program (run ffp.lower_pass first)")
-        pos, varyings, layout = self._timed("vertex", _vertex_stage, frame, geometry, draw)
-        clipped, setup, quads = self._timed("raster", _raster_stage, frame, geometry, pass_, pos, varyings)
+        pos, varyings, layout, sizes = self._timed("vertex", _vertex_stage, frame, geometry, draw)
+        flat = np.zeros(varyings.shape[1], dtype=bool)
+        if pass_.render.flat_shading:  # D3D9 flat shading holds the colours (diffuse, specular) only
+            for sem, col, shape in layout:
+                if sem.startswith("COLOR"):
+                    flat[col:col + _width(shape)] = True
+        raster = self._timed("raster", rasterize_draw, geometry, pass_.render, pos, varyings, frame.size, flat,
+                             sizes)
+        quads = raster.quads
         samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
         # Helper invocations (the uncovered pixels of a quad) only feed derivatives, and the only reads of
         # derivatives are the samplers' levels of detail: without those, shade covered pixels alone.
         helpers = any(s.needs_derivatives for s in samplers.values())
         fsamplers = {name: sample_fn(s, quads=helpers) for name, s in samplers.items()}
         reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
-        tables = self._timed("raster", planes, setup, clipped.varyings)
+        sprite_inputs = [v.semantic for v in pass_.fragment.inputs
+                         if raster.sprites is not None and v.semantic and v.semantic.startswith("TEXCOORD")]
         fragments = []
         for start in range(0, quads.count, FRAGMENT_CHUNK_QUADS):
             part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))
-            tri, px, py, depth, inputs, covered = self._timed("raster", _fragment_inputs, frame, tables, layout,
-                                                              part, helpers, reads_vpos)
+            tri, px, py, depth, inputs, covered = self._timed("raster", _fragment_inputs, frame, raster, layout,
+                                                              part, helpers, reads_vpos, sprite_inputs)
             fres = self._timed("fragment", evaluate, pass_.fragment, inputs, draw.uniforms, fsamplers, tri.size)
             live = covered
             if fres.killed is not None:
@@ -124,8 +131,15 @@ class InterpBackend:
             self._timed("merge", merge, target, pixel, prim, depth, color, pass_.render)
 
 
-def _vertex_stage(frame: Frame, geometry: Geometry, draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout]:
-    """Clip positions with the half-pixel offset applied, and the varying table the fragment program reads."""
+def _width(shape: tuple[int, ...]) -> int:
+    """Columns a varying of this shape takes in the varying table."""
+    return int(np.prod(shape)) if shape else 1
+
+
+def _vertex_stage(frame: Frame, geometry: Geometry,
+                  draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout, np.ndarray | None]:
+    """Clip positions with the half-pixel offset applied, the varying table the fragment program reads, and
+    for point lists each vertex's point size."""
     pass_ = draw.pass_
     assert pass_.vertex is not None and pass_.fragment is not None
     samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
@@ -137,17 +151,10 @@ def _vertex_stage(frame: Frame, geometry: Geometry, draw: DrawPass) -> tuple[np.
     pos[:, 0] = pos[:, 0] + ox * pos[:, 3]
     pos[:, 1] = pos[:, 1] + oy * pos[:, 3]
     varyings, layout = _varying_table(res.outputs, pass_.fragment.inputs)
-    return pos, varyings, layout
-
-
-def _raster_stage(frame: Frame, geometry: Geometry, pass_: Pass, pos: np.ndarray,
-                  varyings: np.ndarray) -> tuple[Clipped, Setup, Quads]:
-    if geometry.primitive != TRIANGLES:
-        raise UsageError(f"the interpreter draws triangles only, not {geometry.primitive}")
-    clipped = clip_triangles(to_gl_depth(pos), varyings, geometry.indices)
-    setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, frame.width, frame.height,
-                            pass_.render.cull_mode, clipped.first_new)
-    return clipped, setup, rasterize(setup, frame.width, frame.height)
+    sizes = None
+    if geometry.primitive == POINTS:
+        sizes = point_sizes(res.outputs.get("PSIZE0"), pass_.render, geometry.vertex_count)
+    return pos, varyings, layout, sizes
 
 
 def _invocations(part: Quads, helpers: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
@@ -162,15 +169,18 @@ def _invocations(part: Quads, helpers: bool) -> tuple[np.ndarray, np.ndarray, np
             np.take(part.y, quad) + QUAD_DY[corner], None)
 
 
-def _fragment_inputs(frame: Frame, tables: Planes, layout: _Layout, part: Quads, helpers: bool,
-                     reads_vpos: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                                dict[str, np.ndarray], np.ndarray | None]:
-    """Per invocation: triangle, pixel, depth, the fragment program's inputs by semantic and the coverage
-    (None: every invocation is a covered pixel)."""
+def _fragment_inputs(frame: Frame, raster: Rasterized, layout: _Layout, part: Quads, helpers: bool,
+                     reads_vpos: bool, sprite_inputs: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                                     np.ndarray, dict[str, np.ndarray],
+                                                                     np.ndarray | None]:
+    """Per invocation: primitive, pixel, depth, the fragment program's inputs by semantic and the coverage
+    (None: every invocation is a covered pixel). `sprite_inputs` read point-sprite coordinates instead."""
     tri, px, py, covered = _invocations(part, helpers)
-    depth, values = interpolate_at(tables, tri, px, py)
-    inputs = {sem: values[:, col:col + (int(np.prod(shape)) if shape else 1)].reshape((-1, *shape))
-              for sem, col, shape in layout}
+    depth, values = interpolate_at(raster.planes, tri, px, py)
+    inputs = {sem: values[:, col:col + _width(shape)].reshape((-1, *shape)) for sem, col, shape in layout}
+    if sprite_inputs and raster.sprites is not None:
+        coords = sprite_coords(raster.sprites, tri, px, py)
+        inputs.update({sem: coords for sem in sprite_inputs})
     if reads_vpos:
         inputs["VPOS0"] = np.stack([px, frame.height - 1 - py], axis=1).astype(F32)  # D3D pixel (x, y down)
     return tri, px, py, depth, inputs, covered

@@ -38,6 +38,21 @@ class Setup:
     ccw_on_screen: np.ndarray
 
 
+@dataclass
+class PolygonSetup:
+    """Points and lines after setup, in primitive order, as the convex polygons llvmpipe covers them with:
+    `vertices` (n, k) pool indices of the primitive's vertices (first vertex first), `prims` (n,) the source
+    primitive, `fixed` (n, 4, 2) int64 the polygon counter-clockwise in the snapped frame, `window` (n, k, 2)
+    float32 window positions of the vertices, `depth` and `inv_w` (n, k)."""
+
+    vertices: np.ndarray
+    prims: np.ndarray
+    fixed: np.ndarray
+    window: np.ndarray
+    depth: np.ndarray
+    inv_w: np.ndarray
+
+
 def viewport(positions: np.ndarray, width: int, height: int,
              fused: np.ndarray | bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """GL clip space -> window x, y, depth in [0, 1] and the 1/w they divide by, float32 rounded as llvmpipe
@@ -64,6 +79,23 @@ def snap(window: np.ndarray) -> np.ndarray:
     with np.errstate(invalid="ignore"):
         v = np.rint((window.astype(F32) - F32(0.5)) * F32(SUBPIXEL))
     return np.nan_to_num(v, nan=0.0).astype(np.int64)
+
+
+def snap_away(window: np.ndarray) -> np.ndarray:
+    """`(xw - 0.5) * 256` rounded half away from zero, as int64: how llvmpipe's point and line setup snap
+    (its C rounding `(int)(v + 0.5f)`, `(int)(v - 0.5f)` below zero). Triangle setup rounds half to even
+    (`snap`); measured: each rule misses pixels at ties where the other one is used."""
+    with np.errstate(invalid="ignore"):
+        return fixed_away((window.astype(F32) - F32(0.5)) * F32(SUBPIXEL))
+
+
+def fixed_away(v: np.ndarray) -> np.ndarray:
+    """float32 values rounded to integers half away from zero, with the float32 addition of C's
+    `(int)(v + 0.5f)` (non-finite values give 0)."""
+    v = np.asarray(v, dtype=F32)
+    with np.errstate(invalid="ignore", over="ignore"):
+        r = np.where(v >= 0, np.trunc(v + F32(0.5)), np.trunc(v - F32(0.5)))
+    return np.nan_to_num(r, nan=0.0, posinf=0.0, neginf=0.0).astype(np.int64)
 
 
 def setup_triangles(positions: np.ndarray, triangles: np.ndarray, prims: np.ndarray, width: int, height: int,

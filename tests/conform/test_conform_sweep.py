@@ -94,8 +94,8 @@ def test_the_sweep_catches_a_gpu_that_complements_wrongly(monkeypatch, tmp_path,
 
     real_emit = gpu_backend.emit_pass
 
-    def bad_complement(pass_, target):
-        glsl = real_emit(pass_, target)
+    def bad_complement(pass_, target, *primitive):
+        glsl = real_emit(pass_, target, *primitive)
         return dataclasses.replace(glsl, fragment=glsl.fragment.replace("= 1.0 - ", "= 0.9 - "))
 
     monkeypatch.setattr(gpu_backend, "emit_pass", bad_complement)

@@ -43,8 +43,8 @@ def test_verify_fails_when_the_glsl_drops_the_x4_of_modulate4x(monkeypatch):
 
     real_emit = gpu_backend.emit_pass
 
-    def emit_without_x4(pass_, target):
-        glsl = real_emit(pass_, target)
+    def emit_without_x4(pass_, target, *primitive):
+        glsl = real_emit(pass_, target, *primitive)
         assert "4.0 * (" in glsl.fragment
         return dataclasses.replace(glsl, fragment=glsl.fragment.replace("4.0 * (", "("))
 

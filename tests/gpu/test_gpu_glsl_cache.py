@@ -20,9 +20,9 @@ def test_glsl_is_emitted_once_per_program_pair(monkeypatch):
     calls = []
     real = gpu_backend.emit_pass
 
-    def counting(pass_, target):
+    def counting(pass_, target, primitive="triangles"):
         calls.append(pass_.fragment)
-        return real(pass_, target)
+        return real(pass_, target, primitive)
 
     monkeypatch.setattr(gpu_backend, "emit_pass", counting)
     effect = load_text(FX, "cache.fx")
@@ -35,3 +35,19 @@ def test_glsl_is_emitted_once_per_program_pair(monkeypatch):
     assert len(calls) == 2 and calls[0] is not calls[1]
     assert tuple(white[1, 1]) == (255, 255, 255, 255)  # the quad's diffuse is white
     assert tuple(tfactor[1, 1]) == (0x10, 0x20, 0x30, 255)  # TFACTOR 0xff102030, alpha from stage 0's default
+
+
+def test_points_and_flat_shading_get_their_own_glsl():
+    # The same programs drawn as points (gl_PointSize) or under ShadeMode FLAT (flat COLORn) need other GLSL;
+    # drawing the triangles again reuses the first emission.
+    import dataclasses
+
+    require_gl()
+    rt = gpu_backend.runtime()
+    p = load_text(FX, "cache.fx").techniques[0].passes[0]
+    triangles = rt.glsl_for(p)
+    points = rt.glsl_for(p, "points")
+    flat = rt.glsl_for(dataclasses.replace(p, render=dataclasses.replace(p.render, flat_shading=True)))
+    assert "gl_PointSize" in points.vertex and "gl_PointSize" not in triangles.vertex
+    assert "flat in vec4 v_COLOR0" in flat.fragment and "flat" not in triangles.fragment
+    assert rt.glsl_for(p) is triangles

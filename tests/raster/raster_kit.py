@@ -112,3 +112,30 @@ def per_triangle_masks(positions, triangles, size) -> np.ndarray:
     covered = q.mask.reshape(-1)
     masks[owner[covered], ys[covered], xs[covered]] = True
     return masks
+
+
+def per_primitive_images(positions, indices, primitive: str, size, varyings=None, sizes=None,
+                         render: RenderState = NO_CULL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each source primitive drawn alone by the reference pipeline (D3D clip positions, no half-pixel offset):
+    coverage (N, H, W), window depth (N, H, W) and the interpolated varyings (N, H, W, K), GL rows."""
+    from ffpipe.raster.assemble import rasterize_draw
+    from ffpipe.raster.interpolate import interpolate_at
+
+    pos = np.asarray(positions, dtype=np.float32)
+    var = np.zeros((pos.shape[0], 0), np.float32) if varyings is None else np.asarray(varyings, np.float32)
+    idx = np.asarray(indices, dtype=np.int32).reshape(-1, {"triangles": 3, "lines": 2, "points": 1}[primitive])
+    r = rasterize_draw(Geometry({"POSITION0": pos}, idx, primitive), render, pos, var, size, sizes=sizes)
+    n, (w, h) = idx.shape[0], size
+    masks = np.zeros((n, h, w), dtype=bool)
+    depth = np.zeros((n, h, w), dtype=np.float32)
+    values = np.zeros((n, h, w, var.shape[1]), dtype=np.float32)
+    xs, ys = quad_pixels(r.quads)
+    covered = r.quads.mask.reshape(-1)
+    prim = np.repeat(r.quads.tri, 4)[covered]
+    xs, ys = xs[covered], ys[covered]
+    z, v = interpolate_at(r.planes, prim, xs, ys)
+    owner = r.prims[prim]
+    masks[owner, ys, xs] = True
+    depth[owner, ys, xs] = z
+    values[owner, ys, xs] = v
+    return masks, depth, values

@@ -7,26 +7,9 @@ import numpy as np
 import pytest
 from raster_kit import per_triangle_masks
 
-from tests.environment import missing
-
 W, H = 96, 80
 VERTEX = "#version 330\nin vec4 pos;\nvoid main() { gl_Position = pos; }\n"
 FRAGMENT = "#version 330\nout vec4 color;\nvoid main() { color = vec4(1.0); }\n"
-
-
-@pytest.fixture(scope="module")
-def gl():
-    moderngl = pytest.importorskip("moderngl")
-    try:
-        ctx = moderngl.create_context(standalone=True, backend="egl")
-    except Exception as e:  # no EGL / no Mesa on this machine
-        missing(f"no EGL context: {type(e).__name__}: {e}", f"CI must have llvmpipe through EGL: {e}")
-    renderer = ctx.info.get("GL_RENDERER", "")
-    if "llvmpipe" not in renderer:
-        ctx.release()
-        pytest.skip(f"the exact coverage rule is llvmpipe's; this context is {renderer!r}")
-    yield ctx
-    ctx.release()
 
 
 def gl_masks(ctx, clip_gl: np.ndarray) -> np.ndarray:

@@ -14,6 +14,9 @@ lives here so that it can be read, and checked, once:
 - Clip space: z in [0, w] becomes z in [-w, w] at the end of the vertex shader, and positions move half a
   pixel so that D3D9 pixel centres land on GL's (the value comes from `ffpipe.frame.half_pixel_offset`).
 - Texture coordinates: none. Images are uploaded top row first, so D3D (0, 0) = GL (s, t) = (0, 0).
+- Points: gl_PointSize from PSIZE or the render state, clamped as D3D9 clamps; point sprites read
+  gl_PointCoord (upper-left origin) unchanged. Lines: GL_LINES, one pixel wide, as D3D9 draws them.
+- Flat shading: `flat` COLORn varyings and the first vertex as provoking vertex (D3D9's).
 - Screen orientation: GL reads the bottom row first; `rows_top_first` flips once, on readback.
 - Culling: D3D judges winding as seen on the screen, clockwise being front; see `cull_face`.
 - Output-merger and sampler enums: D3D9 numbers (ffp.states) to GL enums.
@@ -128,6 +131,25 @@ def clip_space_epilogue(position: str) -> list[str]:
 
 
 VIEWPORT_UNIFORM = "u_viewport"  # (width, height) in pixels, for VPOS
+
+# ------------------------------------------------------------------------------------------- points
+
+POINT_SIZE_UNIFORM = "u_point_size"  # (PointSize, PointSize_Min, PointSize_Max) in pixels
+RESERVED_UNIFORMS = (HALF_PIXEL_UNIFORM, VIEWPORT_UNIFORM, POINT_SIZE_UNIFORM)
+
+
+def point_size(psize: str | None) -> str:
+    """The statement that sizes a point: the vertex program's PSIZE (else the render state's PointSize),
+    clamped to [PointSize_Min, PointSize_Max] as D3D9 clamps both. D3D9 and GL agree on what a size is: the
+    side of a screen-aligned square centred on the vertex, in pixels (GL_PROGRAM_POINT_SIZE is on)."""
+    size = psize if psize is not None else f"{POINT_SIZE_UNIFORM}.x"
+    return f"gl_PointSize = clamp({size}, {POINT_SIZE_UNIFORM}.y, {POINT_SIZE_UNIFORM}.z);"
+
+
+# D3D9 point-sprite texture coordinates run from (0, 0) at the top-left of the square to (1, 1) at its
+# bottom-right. gl_PointCoord with GL_POINT_SPRITE_COORD_ORIGIN = GL_UPPER_LEFT (set by the GPU back end) has
+# t = 0 at the top of GL's window, which is the top of the image after the readback flip: no flip here.
+SPRITE_COORD = "vec4(gl_PointCoord, 0.0, 1.0)"
 
 
 def vpos(components: int) -> str:

@@ -12,9 +12,10 @@ from pathlib import PurePath
 
 from ... import __version__
 from ...diagnostics import FfpipeError, UsageError
+from ...frame import POINTS, PRIMITIVE_VERTICES, TRIANGLES
 from ...ir.module import Pass
 from ...ir.nodes import FRAGMENT, VERTEX, Program, Var
-from ...ir.types import FLOAT4, Type
+from ...ir.types import FLOAT, FLOAT4, Type
 from . import conventions, names, templates, usage
 from .expressions import ExprPrinter, literal, zero_value
 from .helpers import helper_source
@@ -26,6 +27,23 @@ from .targets import target as lookup_target
 FRAGMENT_OUTPUT = "f_COLOR0"
 # What a fragment input reads in components the vertex program did not write (D3D's (0, 0, 0, 1) default).
 _INPUT_DEFAULT = (0.0, 0.0, 0.0, 1.0)
+
+
+@dataclass(frozen=True)
+class Shading:
+    """What a pass's GLSL depends on besides its programs: the primitive kind drawn (points write
+    gl_PointSize) and the rasterizer states that change declarations: flat COLORn varyings (ShadeMode FLAT)
+    and point-sprite texture coordinates (PointSpriteEnable, points only)."""
+
+    primitive: str = TRIANGLES
+    flat_colors: bool = False
+    point_sprite: bool = False
+
+    @classmethod
+    def of(cls, pass_: Pass, primitive: str = TRIANGLES) -> Shading:
+        if primitive not in PRIMITIVE_VERTICES:
+            raise UsageError(f"unknown primitive kind '{primitive}' (one of {', '.join(PRIMITIVE_VERTICES)})")
+        return cls(primitive, pass_.render.flat_shading, pass_.render.point_sprite and primitive == POINTS)
 
 
 @dataclass
@@ -56,10 +74,12 @@ class GlslPass:
     attribute_types: dict[str, Type]  # semantic -> declared attribute type (float)
     varyings: dict[str, str]  # semantic -> GLSL name, written by the vertex and read by the fragment shader
     half_pixel: str = conventions.HALF_PIXEL_UNIFORM
+    point_size: str | None = None  # vec3 uniform (PointSize, PointSize_Min, PointSize_Max) when drawing points
 
 
-def emit_pass(pass_: Pass, target: str = "glsl330") -> GlslPass:
-    """Both programs of a lowered pass as linked GLSL (run `ffpipe.ffp.lower_pass` first)."""
+def emit_pass(pass_: Pass, target: str = "glsl330", primitive: str = TRIANGLES) -> GlslPass:
+    """Both programs of a lowered pass as linked GLSL (run `ffpipe.ffp.lower_pass` first), for drawing
+    `primitive`s (triangles, lines or points: see `Shading`)."""
     if pass_.vertex is None or pass_.fragment is None:
         missing = "vertex" if pass_.vertex is None else "fragment"
         raise FfpipeError(f"pass '{pass_.name}' has no {missing} program "
@@ -67,10 +87,11 @@ def emit_pass(pass_: Pass, target: str = "glsl330") -> GlslPass:
     programs = [pass_.vertex, pass_.fragment]
     uniform_names = _uniform_names(programs)
     sampler_names = _sampler_names(programs)
+    shading = Shading.of(pass_, primitive)
     vs = emit_program(pass_.vertex, target, uniform_names=uniform_names, sampler_names=sampler_names,
-                      pass_name=pass_.name)
+                      pass_name=pass_.name, shading=shading)
     fs = emit_program(pass_.fragment, target, varying_types=vs.output_types, uniform_names=uniform_names,
-                      sampler_names=sampler_names, pass_name=pass_.name)
+                      sampler_names=sampler_names, pass_name=pass_.name, shading=shading)
     return GlslPass(
         target=target,
         vertex=vs.source,
@@ -80,28 +101,30 @@ def emit_pass(pass_: Pass, target: str = "glsl330") -> GlslPass:
         attributes=dict(vs.inputs),
         attribute_types=dict(vs.input_types),
         varyings={sem: name for sem, name in fs.inputs.items() if sem in vs.outputs},
+        point_size=conventions.POINT_SIZE_UNIFORM if shading.primitive == POINTS else None,
     )
 
 
 def emit_program(program: Program, target: str = "glsl330", *, varying_types: dict[str, Type] | None = None,
                  uniform_names: dict[str, str] | None = None, sampler_names: dict[str, str] | None = None,
-                 pass_name: str | None = None) -> GlslStage:
+                 pass_name: str | None = None, shading: Shading | None = None) -> GlslStage:
     """One program as a GLSL shader.
 
     For a fragment program, `varying_types` gives the types the vertex shader writes per semantic (inputs
-    it lacks read (0, 0, 0, 1)); None declares every input with its own type.
+    it lacks read (0, 0, 0, 1)); None declares every input with its own type. `shading` (default: triangles,
+    smooth colours) says what is drawn.
     """
     tgt = lookup_target(target)
     if program.stage not in (VERTEX, FRAGMENT):
         raise UsageError(f"the GLSL back end emits vertex and fragment programs, not {program.stage} "
                          f"program '{program.name}'", program.span)
     return _StageEmitter(program, tgt, varying_types, uniform_names or _uniform_names([program]),
-                         sampler_names or _sampler_names([program]), pass_name).emit()
+                         sampler_names or _sampler_names([program]), pass_name, shading or Shading()).emit()
 
 
 def _uniform_names(programs: list[Program]) -> dict[str, str]:
     """IR uniform name -> GLSL name, shared by the stages of a pass (one name, one type)."""
-    table = names.NameTable(reserved=(conventions.HALF_PIXEL_UNIFORM, conventions.VIEWPORT_UNIFORM))
+    table = names.NameTable(reserved=conventions.RESERVED_UNIFORMS)
     out: dict[str, str] = {}
     types: dict[str, Var] = {}
     for p in programs:
@@ -160,15 +183,17 @@ def _default_input(t: Type) -> str:
 
 class _StageEmitter:
     def __init__(self, program: Program, tgt: Target, varying_types: dict[str, Type] | None,
-                 uniform_names: dict[str, str], sampler_names: dict[str, str], pass_name: str | None) -> None:
+                 uniform_names: dict[str, str], sampler_names: dict[str, str], pass_name: str | None,
+                 shading: Shading) -> None:
         self.p = program
+        self.shading = shading
         self.target = tgt
         self.varying_types = varying_types
         self.uniform_names = uniform_names
         self.sampler_names = sampler_names
         self.pass_name = pass_name
-        reserved = (conventions.HALF_PIXEL_UNIFORM, conventions.VIEWPORT_UNIFORM, FRAGMENT_OUTPUT,
-                    *uniform_names.values(), *sampler_names.values())
+        reserved = (*conventions.RESERVED_UNIFORMS, FRAGMENT_OUTPUT, *uniform_names.values(),
+                    *sampler_names.values())
         self.names = names.NameTable(reserved=reserved)
         self.read = usage.reads(program.body)
         self.written = usage.writes(program.body)
@@ -205,8 +230,12 @@ class _StageEmitter:
             "varyings": self.out_decls if self.p.stage == VERTEX else self.in_decls,
         }
         if self.p.stage == VERTEX:
-            context.update(attributes=self.in_decls, half_pixel=conventions.HALF_PIXEL_UNIFORM,
-                           epilogue=conventions.clip_space_epilogue(position))
+            epilogue = conventions.clip_space_epilogue(position)
+            points = self.shading.primitive == POINTS
+            if points:
+                epilogue.append(conventions.point_size(self._point_size_source()))
+            context.update(attributes=self.in_decls, half_pixel=conventions.HALF_PIXEL_UNIFORM, epilogue=epilogue,
+                           point_size=conventions.POINT_SIZE_UNIFORM if points else None)
             self.stage.source = templates.render("vertex.glsl.j2", **context)
         else:
             context.update(output=FRAGMENT_OUTPUT,
@@ -293,12 +322,28 @@ class _StageEmitter:
             if v.type.base == "bool" or v.type.is_matrix:
                 raise FfpipeError(f"vertex output '{v.name}' : {sem} cannot be {v.type} in GLSL", v.span)
             name = self.names.bind(v, names.VARYING + names.sanitize(sem))
-            self.out_decls.append({"interpolation": _interpolation(v.type), "type": self._type(v),
+            self.out_decls.append({"interpolation": self._interpolation(v.type, sem), "type": self._type(v),
                                    "name": name, "semantic": sem})
             self.inits.append({"name": name, "init": zero_value(v.type)})
             self.stage.outputs[sem] = name
             self.stage.output_types[sem] = v.type
         return self.names[position]
+
+    def _point_size_source(self) -> str | None:
+        """The GLSL value of the vertex program's PSIZE output (its first component), or None."""
+        psize = self.p.output("PSIZE0")
+        if psize is None:
+            return None
+        if psize.type.base != "float" or not (psize.type.is_scalar or psize.type.is_vector):
+            raise FfpipeError(f"the PSIZE output of '{self.p.name}' is {psize.type}, not a float", psize.span)
+        return _adapt(self.names[psize], psize.type, FLOAT)
+
+    def _interpolation(self, t: Type, semantic: str) -> str:
+        """`flat ` for integer varyings and, under ShadeMode FLAT, for the colours (COLORn) D3D9 holds at the
+        provoking vertex's value; floats otherwise take GLSL's default, perspective-correct `smooth`."""
+        if t.base == "int" or (self.shading.flat_colors and semantic.startswith("COLOR")):
+            return "flat "
+        return ""
 
     def _fragment_inputs(self) -> None:
         for v in self.p.inputs:
@@ -313,6 +358,12 @@ class _StageEmitter:
                                     "comment": "D3D9 pixel position, y down"})
                 self.stage.reads_vpos = True
                 continue
+            if self.shading.point_sprite and sem.startswith("TEXCOORD"):
+                copy = self.names.bind(v, self.names.fresh(names.INPUT_COPY, sem))
+                self.locals.append({"type": self._type(v), "name": copy,
+                                    "init": _adapt(conventions.SPRITE_COORD, FLOAT4, v.type),
+                                    "comment": "point sprite: (0, 0) top-left to (1, 1) bottom-right"})
+                continue
             if self.varying_types is not None and sem not in self.varying_types:
                 copy = self.names.bind(v, self.names.fresh(names.INPUT_COPY, sem))
                 self.locals.append({"type": self._type(v), "name": copy, "init": _default_input(v.type),
@@ -323,7 +374,7 @@ class _StageEmitter:
                 raise FfpipeError(f"fragment input '{v.name}' : {sem} cannot be {in_type} in GLSL", v.span)
             name = names.VARYING + names.sanitize(sem)
             self.names.reserve(name)
-            self.in_decls.append({"interpolation": _interpolation(in_type),
+            self.in_decls.append({"interpolation": self._interpolation(in_type, sem),
                                   "type": conventions.glsl_type(in_type), "name": name, "semantic": sem})
             self.stage.inputs[sem] = name
             self.stage.input_types[sem] = in_type
@@ -344,7 +395,3 @@ class _StageEmitter:
         self.stage.outputs["COLOR0"] = FRAGMENT_OUTPUT
         self.stage.output_types["COLOR0"] = color.type
 
-
-def _interpolation(t: Type) -> str:
-    """Integer varyings must be flat; floats take GLSL's default, perspective-correct `smooth`."""
-    return "flat " if t.base == "int" else ""

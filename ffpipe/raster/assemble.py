@@ -1,0 +1,63 @@
+"""One draw's primitives from clip space to interpolation tables and covered quads, per primitive kind.
+
+Triangles go through `clip` -> `setup` -> `coverage`; lines through `lines`; points through `points`. All three
+end in the same two tables, so shading, derivatives and merging downstream do not know the kind: `Planes`
+(what every pixel of a primitive interpolates) and `Quads` (the 2x2 quads it touches, in primitive order).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..frame import LINES, POINTS, TRIANGLES, Geometry
+from ..ir.module import RenderState
+from .clip import clip_triangles, to_gl_depth
+from .coverage import Quads, rasterize, rasterize_polygons
+from .interpolate import Planes, planes
+from .lines import clip_lines, line_planes, setup_lines
+from .points import PointSetup, point_planes, point_sizes, setup_points
+from .setup import setup_triangles
+
+
+@dataclass
+class Rasterized:
+    """`planes` and `quads` index the same primitives, `prims` holds the source primitive of each (clipping
+    can split a triangle); `sprites` is the point setup when the draw's points are point sprites (their
+    texture coordinates come from it), else None."""
+
+    planes: Planes
+    quads: Quads
+    prims: np.ndarray
+    sprites: PointSetup | None = None
+
+
+def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarray, varyings: np.ndarray,
+                   size: tuple[int, int], flat: np.ndarray | None = None,
+                   sizes: np.ndarray | None = None) -> Rasterized:
+    """`positions` (V, 4) D3D clip space with the half-pixel offset applied, `varyings` (V, K); `flat` (K,) marks
+    the channels that take the provoking vertex's value (the first of the source primitive, also after
+    clipping made new vertices); `sizes` (V,) point sizes in pixels (`points.point_sizes`; None: the render
+    state's PointSize for every point)."""
+    width, height = size
+    indices = np.asarray(geometry.indices, dtype=np.int64)
+    gl = to_gl_depth(positions)
+    if geometry.primitive == TRIANGLES:
+        clipped = clip_triangles(gl, varyings, indices)
+        setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, width, height,
+                                render.cull_mode, clipped.first_new)
+        tables = planes(setup, clipped.varyings, indices[setup.prims, 0], flat)
+        return Rasterized(tables, rasterize(setup, width, height), setup.prims)
+    if geometry.primitive == LINES:
+        cut = clip_lines(gl, varyings, indices)
+        lines = setup_lines(cut.positions, cut.lines, cut.prims, width, height, cut.first_new)
+        tables = line_planes(lines, cut.varyings, indices[lines.prims, 0], flat)
+        return Rasterized(tables, rasterize_polygons(lines.fixed, width, height), lines.prims)
+    if geometry.primitive == POINTS:
+        if sizes is None:
+            sizes = point_sizes(None, render, positions.shape[0])
+        points = setup_points(gl, indices, sizes, width, height)
+        return Rasterized(point_planes(points, varyings), rasterize_polygons(points.fixed, width, height),
+                          points.prims, points if render.point_sprite else None)
+    raise ValueError(f"unknown primitive kind {geometry.primitive!r}")
