@@ -13,7 +13,9 @@ from ..ir.nodes import (
     Convert,
     Expr,
     Ref,
+    Select,
     Swizzle,
+    Unary,
     Var,
 )
 from ..ir.types import FLOAT, Type, vec
@@ -126,3 +128,26 @@ def float2(*parts: Operand) -> Construct:
 
 def convert(x: Expr, type_: Type) -> Expr:
     return x if x.type == type_ else Convert(x, type_)
+
+
+def neg(x: Expr) -> Unary:
+    return Unary("-", x, x.type)
+
+
+def select(cond: Expr, if_true: Operand, if_false: Operand) -> Select:
+    """`cond ? a : b` (a scalar bool `cond` picks a whole value)."""
+    return Select(cond, _lift(if_true), _lift(if_false))
+
+
+def vmax(a: Operand, b: Operand) -> Call:
+    left, right = _lift(a), _lift(b)
+    return call("max", left, right, type_=_arith_type(left, right))
+
+
+# The smallest squared length `safe_normalize` divides by: a zero vector then stays zero, never NaN.
+TINY = 1e-30
+
+
+def safe_normalize(v: Expr) -> Binary:
+    """v / |v|, and 0 for a zero vector: v * rsqrt(max(dot(v, v), TINY))."""
+    return mul(v, call("rsqrt", vmax(dot(v, v), TINY)))

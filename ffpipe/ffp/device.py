@@ -40,6 +40,10 @@ class DeviceState:
             found = self.states.get((name, 0))
         return found
 
+    def indices(self, name: str) -> set[int]:
+        """The indices of an indexed state (LightEnable[n], ...) the device holds a value for."""
+        return {0 if index is None else index for (state, index) in self.states if state == name}
+
     def with_states(self, states: Mapping[Key, StateValue]) -> DeviceState:
         """The device after `states` are set on top of it (what SetRenderState and friends do)."""
         if not states:

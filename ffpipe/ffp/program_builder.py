@@ -8,8 +8,10 @@ from dataclasses import replace
 from ..ir.module import ParamRef
 from ..ir.nodes import FRAGMENT, INPUT, LOCAL, OUTPUT, SAMPLER, UNIFORM, Assign, Expr, Program, Stmt, Var
 from ..ir.types import FLOAT, SAMPLER2D, Type
+from .host_values import HostValue
 
-UniformValue = tuple[float, ...] | ParamRef
+# What a uniform's value is: numbers, an effect parameter, or a value the binder computes (host_values.py).
+UniformValue = tuple[float, ...] | ParamRef | HostValue
 
 
 class ProgramBuilder:

@@ -20,6 +20,8 @@ class DeviceLike(Protocol):
 
     def get(self, name: str, index: int | None = None) -> StateValue | None: ...
 
+    def indices(self, name: str) -> set[int]: ...
+
 
 def _def(name: str) -> StateDef:
     return STATES[name.lower()]
@@ -62,6 +64,11 @@ class PassStates:
         if found is None and self.device is not None:
             found = self.device.get(name, index)
         return found
+
+    def indices(self, name: str) -> set[int]:
+        """The indices of an indexed state (LightEnable[n], WorldTransform[n], ...) the pass or the device sets."""
+        own = {0 if index is None else index for (state, index) in self.pass_.states if state == name}
+        return own | (self.device.indices(name) if self.device is not None else set())
 
     def is_set(self, name: str, index: int | None = None) -> bool:
         return self.get(name, index) is not None
@@ -136,6 +143,26 @@ class PassStates:
         if isinstance(value, tuple) and 1 <= len(value) <= 4:
             return tuple(min(1.0, max(0.0, v)) for v in pad_rgba(value))
         raise EffectError(f"{self._label(name, index)} expects a colour, not {value!r}",
+                          self.span(name, index))
+
+    def colorvalue_or_ref(self, name: str, index: int | None = None) -> tuple[float, ...] | ParamRef:
+        """A D3DCOLORVALUE (light and material colours): RGBA floats, not clamped (a D3DCOLOR integer
+        converts, a missing alpha is 1), or a parameter reference."""
+        value = self.raw(name, index)
+        if isinstance(value, tuple) and 1 <= len(value) <= 4:
+            return pad_rgba(value)
+        return self.color_or_ref(name, index)
+
+    def vector_or_ref(self, name: str, index: int | None = None) -> tuple[float, ...] | ParamRef:
+        """Up to four floats as written (positions, directions, planes), or a parameter reference."""
+        value = self.raw(name, index)
+        if isinstance(value, ParamRef):
+            return value
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            return (float(value),)
+        if isinstance(value, tuple) and 1 <= len(value) <= 4:
+            return tuple(float(v) for v in value)
+        raise EffectError(f"{self._label(name, index)} expects up to four numbers, not {value!r}",
                           self.span(name, index))
 
     def matrix_or_ref(self, name: str, index: int | None = None) -> tuple[float, ...] | ParamRef | None:

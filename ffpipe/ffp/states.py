@@ -364,13 +364,6 @@ _TESSELLATION = [("PatchEdgeStyle", 0), ("PatchSegments", 0), ("NPatchMode", 0),
                  ("NormalDegree", 1), ("MinTessellationLevel", 1), ("MaxTessellationLevel", 1),
                  ("AdaptiveTess_X", 0), ("AdaptiveTess_Y", 0), ("AdaptiveTess_Z", 1), ("AdaptiveTess_W", 0),
                  ("EnableAdaptiveTessellation", 0)]
-_LIGHT_STATES = ["Ambient", "LocalViewer", "DiffuseMaterialSource", "SpecularMaterialSource",
-                 "AmbientMaterialSource", "EmissiveMaterialSource", "LightType", "LightDiffuse",
-                 "LightSpecular", "LightAmbient", "LightPosition", "LightDirection", "LightRange",
-                 "LightFalloff", "LightAttenuation0", "LightAttenuation1", "LightAttenuation2", "LightTheta",
-                 "LightPhi", "LightEnable", "MaterialDiffuse", "MaterialAmbient", "MaterialSpecular",
-                 "MaterialEmissive", "MaterialPower"]
-_NO_LIGHTING = "there is no fixed-function lighting yet"
 
 _IGNORED = [
     IgnoredState("SeparateAlphaBlendEnable", (0,), note="alpha blends with SrcBlend, DestBlend and BlendOp"),
@@ -406,7 +399,6 @@ _IGNORED = [
     IgnoredState("MaxAnisotropy", (1,)),
     IgnoredState("ElementIndex", (0,), note="there is one element per texture"),
     IgnoredState("DMapOffset", (0,), note="there are no displacement maps"),
-    IgnoredState("FVF", (), note="vertices come from the mesh, by semantic"),
     IgnoredState("VertexBlend", (0,), fixed_vertex_only=True, note="vertices are not blended"),
     IgnoredState("IndexedVertexBlendEnable", (0,), fixed_vertex_only=True, note="vertices are not blended"),
     IgnoredState("TweenFactor", fixed_vertex_only=True, enabled_by="VertexBlend"),
@@ -415,13 +407,6 @@ _IGNORED = [
     *_ignored_family(["PointSize", "PointSize_Min", "PointSize_Max", "PointScaleEnable", "PointScale_A",
                       "PointScale_B", "PointScale_C", "PointSpriteEnable"], harmless=(),
                      note="ffpipe draws triangles"),
-    IgnoredState("ColorVertex", (1,), fixed_vertex_only=True, note="the vertex colours are used"),
-    # Lighting = TRUE is the D3D9 default; only an effect that asks for it explicitly is told.
-    IgnoredState("Lighting", (0,), fixed_vertex_only=True,
-                 note="the vertex colours are used (COLOR0 diffuse, COLOR1 specular)"),
-    *_ignored_family(_LIGHT_STATES, fixed_vertex_only=True, note=_NO_LIGHTING),
-    *_ignored_family(["WorldTransform", "ViewTransform", "ProjectionTransform"], fixed_vertex_only=True,
-                     note="the scene's camera supplies the transforms"),
     *_ignored_family([f"{stage}ShaderConstant{suffix}" for stage in ("Vertex", "Pixel")
                       for suffix in ("", "F", "I", "B", "1", "2", "3", "4")],
                      note="shader constants are set by parameter"),

@@ -4,7 +4,8 @@ lowering's internal constants.
 Precedence for an effect parameter: a `--set` value wins; else a semantic ffpipe binds (the scene is
 authoritative, as in FX Composer, even over an initializer); else the initializer; else an error that says
 how to bind it. Internal `ffp_*` uniforms take `pass_.constants` (numbers, or a ParamRef resolved by the
-same rules) or, when the lowering gave them a semantic, the scene value.
+same rules, or a product of matrices the binder computes: `ffp.host_values`) or, when the lowering gave them
+a semantic, the scene value.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ from collections.abc import Mapping
 import numpy as np
 
 from ..diagnostics import EffectError, UsageError, suggest
+from ..ffp.host_values import MatrixProduct, TransformedVector, evaluate_host_value
+from ..ffp.program_builder import UniformValue
 from ..ir.module import Effect, Parameter, ParamRef, Pass
 from ..ir.nodes import Program, Var
 from ..ir.types import Type
@@ -114,7 +117,7 @@ class UniformBinder:
         return UsageError(f"parameter '{param.name}' ({param.type}) has no value: {why}", param.span,
                           notes=[how])
 
-    def uniform(self, var: Var, constants: Mapping[str, tuple[float, ...] | ParamRef]) -> np.ndarray:
+    def uniform(self, var: Var, constants: Mapping[str, UniformValue]) -> np.ndarray:
         """The value of one uniform variable of a program, in the variable's type."""
         if var.name in self.effect.parameters:
             return fit_value(self.parameter(var.name), var.type, f"parameter '{var.name}'")
@@ -122,6 +125,8 @@ class UniformBinder:
             const = constants[var.name]
             if isinstance(const, ParamRef):
                 return fit_value(self.parameter(const.name), var.type, f"parameter '{const.name}'")
+            if isinstance(const, (MatrixProduct, TransformedVector)):
+                return fit_value(evaluate_host_value(const, self._lookup), var.type, f"constant '{var.name}'")
             return fit_value(np.asarray(const, dtype=np.float32), var.type, f"constant '{var.name}'")
         scene = semantic_value(var.semantic, self.ctx)
         if scene is not None:
@@ -129,8 +134,16 @@ class UniformBinder:
         raise EffectError(f"uniform '{var.name}' ({var.type}) is neither an effect parameter nor an internal "
                           "constant of the pass, and has no semantic ffpipe binds", var.span)
 
+    def _lookup(self, factor: ParamRef | str) -> np.ndarray:
+        """A host value's input: an effect parameter, or the scene's value for a semantic (WORLD, VIEW, ...)."""
+        if isinstance(factor, ParamRef):
+            return self.parameter(factor.name)
+        value = semantic_value(factor, self.ctx)
+        assert value is not None, factor
+        return value
+
     def program(self, program: Program | None,
-                constants: Mapping[str, tuple[float, ...] | ParamRef] | None = None) -> dict[str, np.ndarray]:
+                constants: Mapping[str, UniformValue] | None = None) -> dict[str, np.ndarray]:
         if program is None:
             return {}
         return {v.name: self.uniform(v, constants or {}) for v in program.uniforms}

@@ -14,10 +14,13 @@ from ffpipe.back.numpy import evaluate
 from ffpipe.diagnostics import Diagnostics, Source, Span
 from ffpipe.ffp import lower_pass
 from ffpipe.ffp.states import ENUMS, lookup_state
-from ffpipe.ir.module import Effect, ParamRef, Pass, StateValue, TextureDecl
+from ffpipe.ir.module import Effect, Pass, StateValue, TextureDecl
 from ffpipe.ir.nodes import OUTPUT, VERTEX, Program, Var
 from ffpipe.ir.types import FLOAT, FLOAT2, FLOAT4, Type
 from ffpipe.ir.validate import validate_pass
+from ffpipe.scene.bind import UniformBinder
+from ffpipe.scene.camera import SceneMatrices
+from ffpipe.scene.semantics import SceneContext
 
 SOURCE = Source("test.fx", "technique t { pass p { } }\n")
 
@@ -100,15 +103,6 @@ class Recorder:
         return np.asarray(self.fn(coord, mode), dtype=np.float32)
 
 
-def uniforms_of(effect: Effect, p: Pass) -> dict[str, np.ndarray]:
-    out = {}
-    for name, value in p.constants.items():
-        if isinstance(value, ParamRef):
-            value = effect.parameters[value.name].value
-        out[name] = np.array(value, dtype=np.float32)
-    return out
-
-
 def run_fragment(effect: Effect, p: Pass, textures: dict[int, object] | None = None,
                  inputs: dict[str, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray | None]:
     """Evaluate the lowered fragment program; returns (bytes (N, 4), killed)."""
@@ -117,7 +111,7 @@ def run_fragment(effect: Effect, p: Pass, textures: dict[int, object] | None = N
         samplers[f"ffp_stage{n}"] = t if callable(t) else constant_texel(t)
     ins = {k: np.atleast_2d(np.asarray(v, dtype=np.float32)) if np.ndim(v) else np.asarray(v, np.float32)
            for k, v in (inputs or {}).items()}
-    result = evaluate(p.fragment, ins, uniforms_of(effect, p), samplers)
+    result = evaluate(p.fragment, ins, bound_uniforms(effect, p, p.fragment), samplers)
     color = result.outputs["COLOR0"]
     return np.floor(np.clip(color, 0, 1) * 255 + 0.5).astype(int), result.killed
 
@@ -130,18 +124,26 @@ def fragment_bytes(states: dict[str, object], textures: dict[int, object] | None
     return out[0]
 
 
-# A world-view-projection that scales by (2, 3, 4) and translates by (1, 2, 3) (D3DX rows: translation in row 3).
+# The kit's camera: World = identity, View = translate by (0, 0, 5) (the eye sees the origin 5 units ahead,
+# down +z), and a Projection chosen so that World * View * Projection scales by (2, 3, 4) and translates by
+# (1, 2, 3) (D3DX rows: translation in row 3). Projection = inverse(View) * WVP: row 3 is
+# (0, 0, -5, 1) * WVP = (0, 0, -20, 0) + (1, 2, 3, 1) = (1, 2, -17, 1).
 WVP = np.array([[2, 0, 0, 0], [0, 3, 0, 0], [0, 0, 4, 0], [1, 2, 3, 1]], np.float32)
-# World-view: translate by (0, 0, 5), so the eye sees the origin 5 units ahead (down +z).
 WV = np.array([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 5, 1]], np.float32)
+PROJ = np.array([[2, 0, 0, 0], [0, 3, 0, 0], [0, 0, 4, 0], [1, 2, -17, 1]], np.float32)
+CAMERA = SceneMatrices(world=np.eye(4, dtype=np.float32), view=WV, projection=PROJ)
+
+
+def bound_uniforms(effect: Effect | None, p: Pass, program: Program,
+                   camera: SceneMatrices = CAMERA) -> dict[str, np.ndarray]:
+    """The program's uniforms as the frame builder binds them (parameters by initializer, the kit's camera)."""
+    return UniformBinder(effect or Effect(SOURCE), SceneContext(camera)).program(program, p.constants)
 
 
 def run_vertex(p: Pass, inputs: dict[str, object], uniforms: dict[str, np.ndarray] | None = None,
-               effect: Effect | None = None) -> dict[str, np.ndarray]:
-    """Evaluate the lowered vertex program (matrices WVP / WV, constants from the pass)."""
-    u = {"ffp_worldviewproj": WVP, "ffp_worldview": WV, "ffp_worldviewit": WV, **(uniforms or {})}
-    consts = uniforms_of(effect, p) if effect is not None else \
-        {k: np.array(v, np.float32) for k, v in p.constants.items() if not isinstance(v, ParamRef)}
-    needed = {v.name: u[v.name] if v.name in u else consts[v.name] for v in p.vertex.uniforms}
+               effect: Effect | None = None, camera: SceneMatrices = CAMERA) -> dict[str, np.ndarray]:
+    """Evaluate the lowered vertex program on the kit's camera; `uniforms` replace bound values by name."""
+    needed = {**bound_uniforms(effect, p, p.vertex, camera), **(uniforms or {})}
+    needed = {v.name: needed[v.name] for v in p.vertex.uniforms}
     return evaluate(p.vertex, {k: np.atleast_2d(np.asarray(v, np.float32)) for k, v in inputs.items()},
                     needed).outputs

@@ -28,7 +28,6 @@ def warnings_for(states: dict[str, object], vertex: object = None, **kw) -> list
     ("FillMode", "POINT", "SOLID"),
     ("ShadeMode", "FLAT", "GOURAUD"),
     ("DitherEnable", True, False),
-    ("ColorVertex", False, True),
     ("MultiSampleAntialias", True, False),
     ("SRGBTexture[0]", True, False),
     ("MaxAnisotropy[0]", 8, 1),
@@ -144,6 +143,10 @@ SWEEP: dict[str, tuple[object, dict[str, object]]] = {
     "MaxAnisotropy[0]": (4, {}), "SRGBTexture[0]": (True, {}),
 }
 STENCIL_ON = {"StencilEnable": True}
+LIGHT = {"LightEnable[0]": True}
+POINT = {**LIGHT, "LightType[0]": "POINT", "LightAttenuation0[0]": 1.0}
+SPOT = {**POINT, "LightType[0]": "SPOT", "LightTheta[0]": 0.5, "LightPhi[0]": 1.0}
+SPECULAR = {**LIGHT, "SpecularEnable": True}
 TWO_SIDED = {"TwoSidedStencilMode": True}
 SWEEP.update({
     "LastPixel": (False, {}), "StencilFail": ("ZERO", STENCIL_ON), "StencilZFail": ("INCR", STENCIL_ON),
@@ -151,8 +154,8 @@ SWEEP.update({
     "StencilMask": (15, STENCIL_ON), "StencilWriteMask": (15, STENCIL_ON),
     **{f"Wrap{n}": ("U", {}) for n in range(16)},
     "Clipping": (False, {}), "Ambient": ((0.1, 0.1, 0.1, 1.0), {}), "FogVertexMode": ("EXP", {"FogEnable": True}),
-    "LocalViewer": (False, {}), "DiffuseMaterialSource": ("MATERIAL", {}),
-    "SpecularMaterialSource": ("MATERIAL", {}), "AmbientMaterialSource": ("COLOR1", {}),
+    "LocalViewer": (False, SPECULAR), "DiffuseMaterialSource": ("MATERIAL", {}),
+    "SpecularMaterialSource": ("MATERIAL", SPECULAR), "AmbientMaterialSource": ("COLOR1", {}),
     "EmissiveMaterialSource": ("COLOR2", {}), "VertexBlend": ("2WEIGHTS", {}), "ClipPlaneEnable": (1, {}),
     "PointSize": (4.0, {}), "PointSize_Min": (2.0, {}), "PointSpriteEnable": (True, {}),
     "PointScaleEnable": (True, {}), "PointScale_A": (0.5, {}), "PointScale_B": (0.5, {}),
@@ -167,14 +170,16 @@ SWEEP.update({
     "CCW_StencilPass": ("ZERO", TWO_SIDED), "CCW_StencilFunc": ("LESS", TWO_SIDED),
     "SRGBWriteEnable": (True, {}), "DepthBias": (0.001, {}), "FVF": ("XYZ", {}), "PatchSegments": (2.0, {}),
     "NPatchMode": (2.0, {}), "ElementIndex[0]": (1, {}), "DMapOffset[0]": (1, {}),
-    "LightType[0]": ("POINT", {}), "LightDiffuse[0]": ((0.5, 0.5, 0.5, 1.0), {}),
-    "LightSpecular[0]": ((0.5, 0.5, 0.5, 1.0), {}), "LightAmbient[0]": ((0.5, 0.5, 0.5, 1.0), {}),
-    "LightPosition[0]": ((1.0, 2.0, 3.0), {}), "LightDirection[0]": ((0.0, -1.0, 0.0), {}),
-    "LightRange[0]": (10.0, {}), "LightFalloff[0]": (1.0, {}), "LightAttenuation0[0]": (1.0, {}),
-    "LightAttenuation1[0]": (0.5, {}), "LightAttenuation2[0]": (0.25, {}), "LightTheta[0]": (0.5, {}),
-    "LightPhi[0]": (1.0, {}), "LightEnable[0]": (True, {}), "MaterialDiffuse": ((0.5, 0.5, 0.5, 1.0), {}),
-    "MaterialAmbient": ((0.5, 0.5, 0.5, 1.0), {}), "MaterialSpecular": ((0.5, 0.5, 0.5, 1.0), {}),
-    "MaterialEmissive": ((0.5, 0.5, 0.5, 1.0), {}), "MaterialPower": (8.0, {}),
+    "LightType[0]": ("POINT", LIGHT), "LightDiffuse[0]": ((0.5, 0.5, 0.5, 1.0), LIGHT),
+    "LightSpecular[0]": ((0.5, 0.5, 0.5, 1.0), SPECULAR), "LightAmbient[0]": ((0.5, 0.5, 0.5, 1.0), LIGHT),
+    "LightPosition[0]": ((1.0, 2.0, 3.0), POINT), "LightDirection[0]": ((0.0, -1.0, 0.0), LIGHT),
+    "LightRange[0]": (10.0, POINT), "LightFalloff[0]": (1.0, SPOT), "LightAttenuation0[0]": (2.0, POINT),
+    "LightAttenuation1[0]": (0.5, POINT), "LightAttenuation2[0]": (0.25, POINT), "LightTheta[0]": (0.25, SPOT),
+    "LightPhi[0]": (1.5, SPOT), "LightEnable[0]": (True, {}),
+    "MaterialDiffuse": ((0.5, 0.5, 0.5, 1.0), {"DiffuseMaterialSource": "MATERIAL"}),
+    "MaterialAmbient": ((0.5, 0.5, 0.5, 1.0), {}),
+    "MaterialSpecular": ((0.5, 0.5, 0.5, 1.0), {**SPECULAR, "SpecularMaterialSource": "MATERIAL"}),
+    "MaterialEmissive": ((0.5, 0.5, 0.5, 1.0), {}), "MaterialPower": (8.0, SPECULAR),
     "WorldTransform[0]": (MATRIX, {}), "ViewTransform": (MATRIX, {}), "ProjectionTransform": (MATRIX, {}),
     "ClipPlane[0]": ((0.0, 1.0, 0.0, 0.0), {"ClipPlaneEnable": 1}),
     **{f"{stage}ShaderConstant{suffix}[0]": ((1.0, 2.0, 3.0, 4.0), {}) for stage in ("Vertex", "Pixel")
@@ -192,8 +197,8 @@ def test_the_sweep_covers_every_state_ffpipe_knows() -> None:
 
 def fingerprint(states: dict[str, object]) -> tuple[str, list[str]]:
     _, p, diags = lower(states, vertex=None)
-    # The fixed vertex stage reads the mesh's specular exactly when the pixel stage reads it.
-    assert (p.vertex.input("COLOR1") is None) == (p.fragment.input("COLOR1") is None)
+    # The fixed vertex stage writes the specular whenever the pixel stage reads it.
+    assert p.fragment.input("COLOR1") is None or p.vertex.output("COLOR1") is not None
     return repr((p.render, p.samplers, p.constants, p.vertex, p.fragment)), diags.warnings
 
 

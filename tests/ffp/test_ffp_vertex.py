@@ -7,19 +7,19 @@ import pytest
 from ffp_kit import hlsl_vertex, lower, make_pass, run_vertex
 
 from ffpipe.back.numpy import evaluate
-from ffpipe.diagnostics import Diagnostics, EffectError
+from ffpipe.diagnostics import Diagnostics
 from ffpipe.ffp import lower_pass
+from ffpipe.ffp.host_values import MatrixProduct
 from ffpipe.ir.module import ParamRef
-from ffpipe.ir.nodes import FRAGMENT, INPUT, OUTPUT, UNIFORM, VERTEX, Assign, Comment, Const, Program, Ref, Var
+from ffpipe.ir.nodes import FRAGMENT, INPUT, OUTPUT, VERTEX, Assign, Comment, Const, Program, Ref, Var
 from ffpipe.ir.types import FLOAT2, FLOAT4
 
 SELECT_TEX = {"Texture[0]": ParamRef("T0"), "ColorOp[0]": "SELECTARG1", "AlphaOp[0]": "SELECTARG1"}
 
 
-def test_position_is_transformed_by_the_worldviewprojection_uniform() -> None:
+def test_position_is_transformed_by_the_scene_worldviewprojection_when_no_state_sets_one() -> None:
     _, p, _ = lower(SELECT_TEX, vertex=None)
-    wvp = next(v for v in p.vertex.uniforms if v.name == "ffp_worldviewproj")
-    assert wvp.semantic == "WORLDVIEWPROJECTION"
+    assert p.constants["ffp_worldviewproj"] == MatrixProduct(("WORLD", "VIEW", "PROJECTION"))
     out = run_vertex(p, {"POSITION0": [1.0, 1.0, 1.0, 1.0], "TEXCOORD0": [0.25, 0.75]})
     # (1, 1, 1, 1) * WVP = (2 + 1, 3 + 2, 4 + 3, 1)
     np.testing.assert_allclose(out["POSITION0"][0], [3, 5, 7, 1])
@@ -84,42 +84,30 @@ def test_linear_vertex_fog_from_eye_depth() -> None:
     assert p.fragment.input("FOG0") is not None
 
 
-def test_the_default_lighting_gives_no_warning() -> None:
-    # Lighting = TRUE is the D3D9 default; an effect that does not mention it is not told about it.
-    _, _, diags = lower({"Texture[0]": ParamRef("T0")}, vertex=None)
+def test_default_lighting_without_lights_gives_the_emissive_and_ambient_terms_only() -> None:
+    # Lighting TRUE (the default), no light enabled, material all 0, Ambient 0: COLOR0.rgb = sat(Me + Ma *
+    # Ambient) = 0, alpha = Md.a = the vertex diffuse alpha (DiffuseMaterialSource COLOR1) = 0.5.
+    _, p, diags = lower({"Texture[0]": ParamRef("T0"), "ColorArg2[0]": "DIFFUSE"}, vertex=None)
     assert not any("Lighting" in w for w in diags.warnings)
-
-
-def test_lighting_set_true_warns_that_it_is_not_emulated_at_its_span() -> None:
-    _, _, diags = lower({"Texture[0]": ParamRef("T0"), "Lighting": True}, vertex=None)
-    [w] = [w for w in diags.warnings if "Lighting" in w]
-    assert "Lighting is not emulated by ffpipe; ignored" in w and "vertex colours are used" in w
-    assert w.startswith("test.fx:3:1:")  # the second state assignment (line 3 in ffp_kit's numbering)
-    with pytest.raises(EffectError, match="Lighting is not emulated"):
-        lower({"Texture[0]": ParamRef("T0"), "Lighting": True}, vertex=None, strict=True)
-
-
-def test_lighting_false_or_under_a_vertex_shader_gives_no_warning() -> None:
-    for states, vertex in (({"Lighting": False}, None), ({"Lighting": True}, "hlsl")):
-        _, _, diags = lower({"Texture[0]": ParamRef("T0"), **states}, vertex=vertex)
-        assert not any("Lighting" in w for w in diags.warnings)
+    out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "NORMAL0": [0, 0, -1], "COLOR0": [0.2, 0.4, 0.6, 0.5]})
+    np.testing.assert_allclose(out["COLOR0"][0], [0, 0, 0, 0.5])
 
 
 def test_fixed_vertex_passes_the_mesh_diffuse_through_always() -> None:
     # No vertex_attributes, no knowledge of the mesh: COLOR0 is always read (a mesh without it gets white
     # from the frame builder).
-    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE"}, vertex=None)
+    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE", "Lighting": False}, vertex=None)
     assert p.vertex.input("COLOR0") is not None
     out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "COLOR0": [0.2, 1.5, -0.5, 1]})
     np.testing.assert_allclose(out["COLOR0"][0], [0.2, 1.0, 0.0, 1.0])  # clamped by the epilogue
 
 
 def test_fixed_vertex_reads_specular_only_when_the_pixel_stage_does() -> None:
-    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE"}, vertex=None)
+    _, p, _ = lower({**SELECT_TEX, "ColorArg1[0]": "DIFFUSE", "Lighting": False}, vertex=None)
     assert p.vertex.input("COLOR1") is None and p.fragment.input("COLOR1") is None
     for states in ({"SpecularEnable": True}, {"ColorOp[0]": "ADD", "ColorArg2[0]": "SPECULAR"},
                    {"AlphaArg1[0]": "SPECULAR"}):
-        _, p, _ = lower({**SELECT_TEX, **states}, vertex=None)
+        _, p, _ = lower({**SELECT_TEX, **states, "Lighting": False}, vertex=None)
         assert p.vertex.input("COLOR1") is not None and p.fragment.input("COLOR1") is not None
         out = run_vertex(p, {"POSITION0": [0, 0, 0, 1], "COLOR1": [0.25, 2.0, 0.5, 0.75]})
         np.testing.assert_allclose(out["COLOR1"][0], [0.25, 1.0, 0.5, 0.75])
@@ -209,10 +197,10 @@ def test_epilogue_is_applied_once_when_lowering_again() -> None:
     assert len(writes) == 2  # the program's own write and one clamp
 
 
-def test_fixed_vertex_matrices_bind_by_semantic() -> None:
-    _, p, _ = lower({**SELECT_TEX, "TexCoordIndex[0]": "CAMERASPACENORMAL"}, vertex=None)
-    sem = {v.name: v.semantic for v in p.vertex.uniforms if v.kind == UNIFORM}
-    assert sem == {"ffp_worldviewproj": "WORLDVIEWPROJECTION", "ffp_worldviewit": "WORLDVIEWINVERSETRANSPOSE"}
+def test_fixed_vertex_matrices_default_to_the_scene_camera_products() -> None:
+    _, p, _ = lower({**SELECT_TEX, "TexCoordIndex[0]": "CAMERASPACENORMAL", "Lighting": False}, vertex=None)
+    assert {v.name for v in p.vertex.uniforms} == {"ffp_worldviewproj", "ffp_normalmatrix"}
+    assert p.constants["ffp_normalmatrix"] == MatrixProduct(("WORLD", "VIEW"), normal_matrix=True)
 
 
 def test_exp_and_exp2_vertex_fog() -> None:

@@ -1,5 +1,5 @@
-"""D3D9's vertex colours without a loader that knows the mesh: the fixed-function vertex stage reads COLOR0 (and
-COLOR1 when the pixel stage reads specular), and the frame builder supplies a colour the mesh lacks as a
+"""D3D9's vertex colours without a loader that knows the mesh: the unlit fixed-function vertex stage reads
+COLOR0 (and COLOR1 when the pixel stage reads specular), and the frame builder supplies a colour the mesh lacks as a
 constant attribute: white diffuse, (0, 0, 0, 1) specular (spec.md section 1)."""
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ def test_a_colour_the_mesh_has_is_kept() -> None:
 
 SPECULAR = """
 technique T { pass P {
-    SpecularEnable = TRUE;
+    Lighting = FALSE; SpecularEnable = TRUE;
     ColorOp[0] = SelectArg1; ColorArg1[0] = Specular;
     AlphaOp[0] = SelectArg1; AlphaArg1[0] = Specular;
 } }
@@ -74,7 +74,7 @@ def test_other_missing_attributes_are_still_usage_errors() -> None:
 def test_fixed_function_vertex_stage_passes_the_mesh_diffuse_to_the_pixels() -> None:
     # ColorOp SELECTARG1(Diffuse): the mesh's COLOR0 (0.2, 0.4, 0.6, 0.8) -> bytes (51, 102, 153, 204), the
     # same at every vertex so interpolation is exact. (Before, the fixed vertex stage gave white.)
-    effect = load_text("technique T { pass P { ColorOp[0] = SelectArg1; ColorArg1[0] = Diffuse;"
+    effect = load_text("technique T { pass P { Lighting = FALSE; ColorOp[0] = SelectArg1; ColorArg1[0] = Diffuse;"
                        " AlphaOp[0] = SelectArg1; AlphaArg1[0] = Diffuse; } }", "diffuse.fx")
     frame = build_frame(effect, None, "quad", (4, 4))
     mesh = frame.draws[0].geometry

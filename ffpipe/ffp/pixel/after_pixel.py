@@ -15,6 +15,7 @@ from ...ir.module import ParamRef
 from ...ir.nodes import TRUE, Assign, Comment, Discard, Expr, Program, Var
 from ...ir.types import FLOAT, FLOAT4, Type
 from .. import build as b
+from ..fog import FOG_DEPTH, fog_factor, fog_mode
 from ..program_builder import ProgramBuilder, UniformValue
 from ..read import PassStates
 from ..states import ENUMS, enum_name
@@ -31,14 +32,23 @@ _PROFILE = re.compile(r"(?:compile\s+|asm\s*\{(?:\s|//[^\n]*|;[^\n]*)*)([A-Za-z0
 
 def emit_fog(states: PassStates, f: ProgramBuilder, vertex_outputs: dict[str, Type],
              color: Callable[[], Var]) -> None:
-    """rgb = lerp(FogColor, rgb, fog factor) on the float4 `color()`, with the factor from FOG0."""
+    """rgb = lerp(FogColor, rgb, fog factor) on the float4 `color()`. The factor is table fog's, computed
+    here from the pixel's interpolated FOGDEPTH0 when the vertex stage hands one on, else FOG0's."""
     span = states.span("FogEnable")
-    fog_type = vertex_outputs.get("FOG0")
-    if fog_type is None:
+    mode = fog_mode(states)
+    if FOG_DEPTH in vertex_outputs and mode is not None and mode[0] == "table":
+        def uniform(name: str, state: str) -> Expr:
+            return b.ref(f.scalar_uniform(name, states.number_or_ref(state)))
+
+        depth = b.comp(b.ref(f.input(FOG_DEPTH, vertex_outputs[FOG_DEPTH])), 0)
+        f.emit(Comment(f"table fog ({enum_name('FOG', mode[1])}) of the pixel's depth", span))
+        factor: Expr = fog_factor(uniform, mode[1], depth)
+    elif (fog_type := vertex_outputs.get("FOG0")) is not None:
+        factor = b.sat(b.comp(b.ref(f.input("FOG0", fog_type)), 0))
+    else:
         states.diagnostics.warn("FogEnable is TRUE but the vertex program writes no FOG0; ffpipe uses the "
                                 "fog factor 1 (no fog)", span)
         return
-    factor = b.sat(b.comp(b.ref(f.input("FOG0", fog_type)), 0))
     fog_color = b.swz(b.ref(f.uniform("ffp_fogcolor", FLOAT4, states.color_or_ref("FogColor"))), "xyz")
     f.emit(Comment("FogEnable: rgb = lerp(FogColor, rgb, fog factor)", span))
     fog = f.local("fog", FLOAT)

@@ -1,5 +1,14 @@
-"""Vertex fog: the FOG0 factor the fixed-function vertex stage writes (LINEAR, EXP, EXP2 of the eye depth,
-or of the eye distance with RangeFogEnable)."""
+"""Fog in the fixed-function vertex stage: the FOG0 factor of vertex fog, or the depth table fog reads.
+
+- Table fog (FogTableMode not NONE) wins: D3D9 computes it per pixel, so the vertex program hands the
+  fragment program a depth to interpolate, FOGDEPTH0: clip w (the eye-space z for a perspective
+  projection; perspective-correct interpolation gives the pixel's own w exactly) or, for an orthogonal
+  projection (last column (0, 0, 0, 1)), clip z, which is then the depth after projection. RangeFogEnable
+  does not apply. The factor itself is computed in the fragment program (pixel/after_pixel.py).
+- Vertex fog (FogVertexMode) with d = eye z, or |P_eye| with RangeFogEnable: LINEAR (end - d) / (end - start),
+  EXP exp(-density d), EXP2 exp(-(density d)^2), clamped to [0, 1] and interpolated.
+- Both NONE: the factor is the alpha of the specular colour the vertex stage hands on.
+"""
 
 from __future__ import annotations
 
@@ -8,37 +17,37 @@ from typing import TYPE_CHECKING
 from ...ir.nodes import Assign, Comment, Expr
 from ...ir.types import FLOAT
 from .. import build as b
-from ..states import ENUMS, enum_name
+from ..fog import FOG_DEPTH, fog_factor, fog_mode
+from ..states import enum_name
 
 if TYPE_CHECKING:
     from .program import FixedVertex
 
-FOG = ENUMS["FOG"]
-
-
-def emit_vertex_fog(fv: FixedVertex) -> None:
+def emit_vertex_fog(fv: FixedVertex, clip: Expr, specular: Expr | None) -> None:
     st, v = fv.states, fv.v
-    table, vertex = st.integer("FogTableMode"), st.integer("FogVertexMode")
-    mode = table or vertex
-    if mode == FOG["NONE"]:
-        return
     span = st.first_span([("FogTableMode", None), ("FogVertexMode", None), ("FogEnable", None)])
-    if table:
-        st.diagnostics.warn("FogTableMode (pixel fog) is evaluated per vertex from the eye-space depth "
-                            "and interpolated", span)
+    mode = fog_mode(st)
+    if mode is None:
+        assert specular is not None
+        v.emit(Comment("fog factor: FogTableMode and FogVertexMode NONE, the specular alpha", span))
+        v.emit(Assign(v.output("FOG0", FLOAT), b.sat(b.swz(specular, "w")), span=span))
+        return
+    kind, value = mode
+    if kind == "table":
+        ortho = fv.transforms.is_orthogonal()
+        if ortho is None:
+            st.diagnostics.warn("table fog: ProjectionTransform names a parameter without an initializer, so "
+                                "ffpipe cannot tell whether it is orthogonal; it fogs by w (perspective)",
+                                st.span("ProjectionTransform"))
+        v.emit(Comment(f"table fog ({enum_name('FOG', value)}): the pixel's {'z' if ortho else 'w'}, "
+                       "interpolated for the fragment program", span))
+        v.emit(Assign(v.output(FOG_DEPTH, FLOAT), b.swz(clip, "z" if ortho else "w"), span=span))
+        return
     p = fv.eye_position()
     d = b.call("length", p, type_=FLOAT) if st.boolean("RangeFogEnable") else b.swz(p, "z")
 
-    def param(name: str, uniform: str) -> Expr:
-        return b.ref(v.scalar_uniform(uniform, st.number_or_ref(name)))
+    def uniform(name: str, state: str) -> Expr:
+        return b.ref(v.scalar_uniform(name, st.number_or_ref(state)))
 
-    if mode == FOG["LINEAR"]:
-        start, end = param("FogStart", "ffp_fogstart"), param("FogEnd", "ffp_fogend")
-        factor: Expr = b.sat(b.div(b.sub(end, d), b.sub(end, start)))
-    else:
-        x = b.mul(d, param("FogDensity", "ffp_fogdensity"))
-        if mode == FOG["EXP2"]:
-            x = b.mul(x, x)
-        factor = b.call("exp", b.binary("-", 0.0, x))
-    v.emit(Comment(f"fog factor ({'table' if table else 'vertex'} mode {enum_name('FOG', mode)})", span))
-    v.emit(Assign(v.output("FOG0", FLOAT), factor, span=span))
+    v.emit(Comment(f"fog factor (vertex mode {enum_name('FOG', value)})", span))
+    v.emit(Assign(v.output("FOG0", FLOAT), fog_factor(uniform, value, d), span=span))

@@ -1,78 +1,103 @@
-"""The fixed-function vertex program (VertexShader = NULL) as IR: transform, colours, texcoords, fog.
+"""The fixed-function vertex program (VertexShader absent or NULL) as IR, assembled from one module per
+concern: transform.py (the matrices), lighting.py (COLOR0/COLOR1 when Lighting is TRUE), texgen.py (the
+texture coordinates), fog.py (the fog factor and the table-fog depth).
 
-Lighting is not emulated: the mesh's vertex colours pass through (COLOR0 always, COLOR1 when the pixel
-stage reads specular; the frame builder supplies D3D9's defaults for a mesh without them). Matrices are
-uniforms that the binder fills by semantic (WORLDVIEWPROJECTION, ...). Each coordinate set n (a sampling
-stage, or a TEXCOORDn a pixel shader reads) gets its own output TEXCOORDn: the mesh coordinate
-TexCoordIndex names, or the camera-space coordinate its high bits generate, times TextureTransform[n] when
-TextureTransformFlags has a count (spec.md 3.4), so the pixel stage reads TEXCOORDn.
+With Lighting FALSE the vertex colours pass through: the diffuse, white when the vertices have none, and
+the specular, (0, 0, 0, 1) when they have none. With Lighting TRUE and SpecularEnable FALSE the vertex
+specular still passes through unlit. COLOR1 is written only when the pixel stage or fog reads it.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from ...ir.nodes import VERTEX, Assign, Comment, Expr, Program, Var
+from ...ir.nodes import VERTEX, Assign, Comment, Expr, Program
 from ...ir.types import FLOAT3, FLOAT4, FLOAT4X4, mat
 from .. import build as b
 from ..pixel.chain import Stage
 from ..program_builder import ProgramBuilder, UniformValue
 from ..read import PassStates
+from ..states import MISSING_VERTEX_COLORS
 from ..texcoord import CoordSet
-from .fog import emit_vertex_fog
+from .elements import VertexElements
+from .fog import emit_vertex_fog, fog_mode
+from .lighting import Lighting
 from .texgen import emit_texcoord
-
-# Matrix uniforms of the fixed-function vertex stage: name -> semantic the binder fills them by.
-MATRICES = {"ffp_worldviewproj": "WORLDVIEWPROJECTION", "ffp_worldview": "WORLDVIEW",
-            "ffp_worldviewit": "WORLDVIEWINVERSETRANSPOSE"}
+from .transform import Transforms
 
 
 class FixedVertex:
-    """Builds the program; eye-space position and normal are computed once, when a stage or fog needs them."""
+    """Builds the program; eye-space position and normal are computed once, when something needs them."""
 
     def __init__(self, states: PassStates, constants: dict[str, UniformValue]):
         self.states = states
+        self.elements = VertexElements(states)
+        self.transforms = Transforms(states)
         self.v = ProgramBuilder("ffp_vertex", constants, VERTEX, input_prefix="in_")
-        self.pos = b.ref(self.v.input("POSITION0", FLOAT4))
+        # The fixed-function stage ignores the w of an XYZW position: it uses 1.
+        self.pos = b.float4(b.swz(b.ref(self.v.input("POSITION0", FLOAT4)), "xyz"), 1.0)
         self._eye_pos: Expr | None = None
         self._eye_normal: Expr | None = None
 
-    def matrix(self, name: str) -> Var:
-        return self.v.bound_uniform(name, FLOAT4X4, MATRICES[name])
-
     def eye_position(self) -> Expr:
         if self._eye_pos is None:
+            wv = self.v.uniform("ffp_worldview", FLOAT4X4, self.transforms.world_view())
             var = self.v.local("eye_pos", FLOAT3)
-            self.v.emit(Assign(var, b.swz(b.matmul(self.pos, b.ref(self.matrix("ffp_worldview"))), "xyz")))
+            self.v.emit(Assign(var, b.swz(b.matmul(self.pos, b.ref(wv)), "xyz")))
             self._eye_pos = b.ref(var)
         return self._eye_pos
 
     def eye_normal(self) -> Expr:
+        """N * inverse-transpose(upper 3x3 of World * View), renormalised only with NormalizeNormals."""
         if self._eye_normal is None:
+            m3 = self.v.uniform("ffp_normalmatrix", mat(3, 3), self.transforms.normal_matrix())
             var = self.v.local("eye_normal", FLOAT3)
-            n = b.ref(self.v.input("NORMAL0", FLOAT3))
-            m3 = b.convert(b.ref(self.matrix("ffp_worldviewit")), mat(3, 3))
-            value: Expr = b.matmul(n, m3)
+            value: Expr = b.matmul(b.ref(self.v.input("NORMAL0", FLOAT3)), b.ref(m3))
             if self.states.boolean("NormalizeNormals"):
-                value = b.call("normalize", value)
+                value = b.safe_normalize(value)
             self.v.emit(Assign(var, value))
             self._eye_normal = b.ref(var)
         return self._eye_normal
 
+    def vertex_color(self, semantic: str) -> Expr:
+        """The vertices' COLOR0 / COLOR1, or D3D9's default when they are known to have none."""
+        if self.elements.has(semantic):
+            return b.ref(self.v.input(semantic, FLOAT4))
+        return b.const(*MISSING_VERTEX_COLORS[semantic])
+
+    def colors(self, specular: bool, fog_alpha: bool) -> Expr | None:
+        """Write COLOR0 (and COLOR1 when `specular`); return the specular when `fog_alpha` (fog reads its
+        alpha)."""
+        st, v = self.states, self.v
+        wanted = specular or fog_alpha
+        spec: Expr | None = None
+        if st.boolean("Lighting"):
+            diffuse, spec = Lighting(self).emit(wanted)
+        else:
+            v.emit(Comment("Lighting FALSE: the vertex colours pass through", st.span("Lighting")))
+            diffuse = self.vertex_color("COLOR0")
+        v.emit(Assign(v.output("COLOR0", FLOAT4), diffuse))
+        if wanted and spec is None:
+            spec = self.vertex_color("COLOR1")
+        if specular:
+            out = v.output("COLOR1", FLOAT4)
+            v.emit(Assign(out, spec))
+            spec = b.ref(out)
+        return spec if fog_alpha else None
+
     def build(self, coords: list[CoordSet], specular: bool) -> Program:
-        st = self.states
-        self.v.emit(Comment("fixed-function vertex stage: POSITION0 * World * View * Projection"))
-        self.v.emit(Assign(self.v.output("POSITION0", FLOAT4),
-                           b.matmul(self.pos, b.ref(self.matrix("ffp_worldviewproj")))))
-        colours = ("COLOR0", "COLOR1") if specular else ("COLOR0",)
-        self.v.emit(Comment(f"no lighting: the vertex colours pass through ({', '.join(colours)})"))
-        for semantic in colours:
-            self.v.emit(Assign(self.v.output(semantic, FLOAT4), b.ref(self.v.input(semantic, FLOAT4))))
+        st, v = self.states, self.v
+        v.emit(Comment("fixed-function vertex stage: POSITION0 * World * View * Projection"))
+        wvp = v.uniform("ffp_worldviewproj", FLOAT4X4, self.transforms.world_view_projection())
+        clip = v.output("POSITION0", FLOAT4)
+        v.emit(Assign(clip, b.matmul(self.pos, b.ref(wvp))))
+        fog = st.boolean("FogEnable")
+        spec = self.colors(specular, fog and fog_mode(st) is None)
         for cs in coords:
             emit_texcoord(self, cs)
-        if st.boolean("FogEnable"):
-            emit_vertex_fog(self)
-        return self.v.finish()
+        if fog:
+            emit_vertex_fog(self, b.ref(clip), spec)
+        return v.finish()
 
 
 def build_fixed_vertex(states: PassStates, coords: list[CoordSet], specular: bool,
