@@ -107,18 +107,21 @@ def backend(name: str) -> Backend:
     return _backends[name]
 
 
-def build(effect: Effect, options: RenderOptions, technique: Technique, passes: list[Pass]) -> Frame:
+def build(effect: Effect, options: RenderOptions, technique: Technique, passes: list[Pass],
+          diagnostics: Diagnostics | None = None) -> Frame:
     from .scene.frame_builder import build_frame
 
     return build_frame(effect, technique, options.mesh, options.size, options.sets, options.textures,
                        pixel_center=options.pixel_center, clear_color=options.clear_color, time=options.time,
-                       base_dir=Path.cwd(), passes=passes)
+                       base_dir=Path.cwd(), passes=passes, diagnostics=diagnostics)
 
 
-def render(effect: Effect, options: RenderOptions, backend_name: str = "gpu") -> np.ndarray:
-    """The image of one technique (the first unless options.technique names one), (H, W, 4) uint8."""
+def render(effect: Effect, options: RenderOptions, backend_name: str = "gpu", *,
+           diagnostics: Diagnostics | None = None) -> np.ndarray:
+    """The image of one technique (the first unless options.technique names one), (H, W, 4) uint8; warnings
+    of lowering the passes for the mesh go to `diagnostics`."""
     tech, passes = next(select(effect, options.technique, options.pass_name))
-    return backend(backend_name).render(build(effect, options, tech, passes))
+    return backend(backend_name).render(build(effect, options, tech, passes, diagnostics))
 
 
 @dataclass
@@ -138,7 +141,8 @@ def threshold_and_reason(threshold: int | None) -> tuple[int, str]:
     return threshold, "set with --threshold"
 
 
-def verify(effect: Effect, options: RenderOptions, threshold: int | None = None) -> list[VerifyResult]:
+def verify(effect: Effect, options: RenderOptions, threshold: int | None = None, *,
+           diagnostics: Diagnostics | None = None) -> list[VerifyResult]:
     """Render every selected technique on both back ends and compare them (spec.md section 6).
 
     Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
@@ -150,7 +154,7 @@ def verify(effect: Effect, options: RenderOptions, threshold: int | None = None)
     threshold, reason = threshold_and_reason(threshold)
     results = []
     for tech, passes in select(effect, options.technique, options.pass_name):
-        frame = build(effect, options, tech, passes)
+        frame = build(effect, options, tech, passes, diagnostics)
         probe = replace(frame, clear_color=PROBE_CLEAR)
         images = {b.name: (b.render(frame), b.render(probe)) for b in (gpu, interp)}
         cov = {name: coverage_from_two_clears(img, img_probe, options.clear_color, PROBE_CLEAR)
@@ -167,10 +171,11 @@ def verify(effect: Effect, options: RenderOptions, threshold: int | None = None)
     return results
 
 
-def bench(effect: Effect, options: RenderOptions, frames: int = 5) -> dict:
+def bench(effect: Effect, options: RenderOptions, frames: int = 5, *,
+          diagnostics: Diagnostics | None = None) -> dict:
     """Median frame times of both back ends after one warm-up frame, and the interpreter's parts."""
     tech, passes = next(select(effect, options.technique, options.pass_name))
-    frame = build(effect, options, tech, passes)
+    frame = build(effect, options, tech, passes, diagnostics)
     result: dict = {"effect": str(effect.path), "technique": technique_label(effect, tech),
                     "size": list(options.size), "mesh": options.mesh, "frames": frames,
                     "primitives": sum(int(len(d.geometry.indices)) for d in frame.draws)}

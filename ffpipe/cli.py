@@ -130,7 +130,7 @@ def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
 
 def cmd_render(args: argparse.Namespace, diag: Diagnostics) -> int:
     effect = _load(args, diag)
-    image = api.render(effect, _options(args), args.backend)
+    image = api.render(effect, _options(args), args.backend, diagnostics=diag)
     _save_png(image, Path(args.output), opaque=args.opaque)
     print(args.output)
     return EXIT_OK
@@ -140,7 +140,7 @@ def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
     from .verify.report import summary_text, write_report
 
     effect = _load(args, diag)
-    results = api.verify(effect, _options(args), args.threshold)
+    results = api.verify(effect, _options(args), args.threshold, diagnostics=diag)
     for r in results:
         if args.report:
             folder = Path(args.report) if len(results) == 1 else Path(args.report) / r.technique
@@ -196,7 +196,7 @@ def cmd_compare(args: argparse.Namespace, diag: Diagnostics) -> int:
 
 def cmd_bench(args: argparse.Namespace, diag: Diagnostics) -> int:
     effect = _load(args, diag)
-    result = api.bench(effect, _options(args), frames=args.frames)
+    result = api.bench(effect, _options(args), frames=args.frames, diagnostics=diag)
     if args.json:
         print(json.dumps(result, indent=2))
     else:

@@ -17,10 +17,12 @@ from .camera import SceneMatrices
 
 @dataclass(frozen=True)
 class SceneContext:
-    """Everything a semantic can read: the frame's matrices and the time in seconds."""
+    """Everything a semantic can read: the frame's matrices, the time in seconds, and the render target's
+    size in pixels (width, height), which pre-transformed (POSITIONT) vertices are mapped by."""
 
     matrices: SceneMatrices
     time: float = 0.0
+    viewport: tuple[int, int] = (1, 1)
 
 
 Getter = Callable[[SceneContext], np.ndarray]
@@ -59,6 +61,10 @@ def _time(ctx: SceneContext) -> np.ndarray:
     return np.float32(ctx.time).reshape(())
 
 
+def _viewport(ctx: SceneContext) -> np.ndarray:
+    return np.array(ctx.viewport, dtype=np.float32)
+
+
 def _build_table() -> dict[str, Getter]:
     table: dict[str, Getter] = {}
     for stems, product in _PRODUCTS.items():
@@ -67,11 +73,12 @@ def _build_table() -> dict[str, Getter]:
             for stem in stems:
                 for suffix in suffixes:
                     table[stem + suffix] = getter
-    table.update({"CAMERAPOSITION": _eye, "VIEWPOSITION": _eye, "TIME": _time})
+    table.update({"CAMERAPOSITION": _eye, "VIEWPOSITION": _eye, "TIME": _time, "VIEWPORTPIXELSIZE": _viewport})
     return table
 
 
-# Semantic (upper case) -> value from the scene: float4x4 matrices, float4 (x, y, z, 1) eye, scalar time.
+# Semantic (upper case) -> value from the scene: float4x4 matrices, float4 (x, y, z, 1) eye, scalar time,
+# float2 (width, height) of the render target in pixels.
 SEMANTICS: dict[str, Getter] = _build_table()
 
 

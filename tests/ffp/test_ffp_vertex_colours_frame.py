@@ -5,16 +5,14 @@ constant attribute: white diffuse, (0, 0, 0, 1) specular (spec.md section 1)."""
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
-from ffpipe.diagnostics import UsageError
 from ffpipe.frame import Geometry
 from ffpipe.ir.module import Pass
 from ffpipe.ir.nodes import INPUT, VERTEX, Program, Var
 from ffpipe.ir.types import FLOAT2, FLOAT4
 from ffpipe.load import load_text
 from ffpipe.raster import InterpBackend
-from ffpipe.scene.frame_builder import build_frame, with_default_colors
+from ffpipe.scene.frame_builder import build_frame, with_default_elements
 from ffpipe.scene.meshes import make_mesh
 
 
@@ -23,14 +21,14 @@ def reading(*semantics: str) -> Pass:
     return Pass("p", vertex=Program(VERTEX, "vs", inputs=inputs))
 
 
-def test_missing_colours_become_constant_attributes_and_nothing_else_is_added() -> None:
+def test_missing_elements_become_constant_attributes() -> None:
     pos = np.zeros((3, 4), np.float32)
     geometry = Geometry({"POSITION0": pos}, np.array([[0, 1, 2]], np.int32))
-    out = with_default_colors(geometry, [reading("POSITION0", "COLOR0"), reading("COLOR1", "TEXCOORD0")])
+    out = with_default_elements(geometry, [reading("POSITION0", "COLOR0"), reading("COLOR1", "TEXCOORD0")])
     np.testing.assert_array_equal(out.attributes["COLOR0"], [[1, 1, 1, 1]] * 3)
     np.testing.assert_array_equal(out.attributes["COLOR1"], [[0, 0, 0, 1]] * 3)
     assert out.attributes["COLOR0"].dtype == np.float32
-    assert "TEXCOORD0" not in out.attributes  # still the mesh's to provide (an error later)
+    np.testing.assert_array_equal(out.attributes["TEXCOORD0"], [[0, 0]] * 3)  # (0, 0, 0, 1) cut to a float2
     assert set(geometry.attributes) == {"POSITION0"}  # the mesh is not changed
 
 
@@ -38,7 +36,7 @@ def test_a_colour_the_mesh_has_is_kept() -> None:
     mesh = make_mesh("quad")
     colors = np.tile(np.array([0.2, 0.4, 0.6, 0.8], np.float32), (4, 1))
     geometry = Geometry({**mesh.attributes, "COLOR0": colors}, mesh.indices)
-    out = with_default_colors(geometry, [reading("COLOR0", "COLOR1")])
+    out = with_default_elements(geometry, [reading("COLOR0", "COLOR1")])
     np.testing.assert_array_equal(out.attributes["COLOR0"], colors)
     np.testing.assert_array_equal(out.attributes["COLOR1"], [[0, 0, 0, 1]] * 4)
 
@@ -65,10 +63,14 @@ def test_fixed_function_pass_on_a_mesh_without_specular_renders_the_default_spec
     assert tuple(int(c) for c in image[2, 2]) == (0, 0, 0, 255)
 
 
-def test_other_missing_attributes_are_still_usage_errors() -> None:
+def test_a_missing_texture_coordinate_reads_zero() -> None:
+    # Stage 0 reads TEXCOORD1, which the quad lacks: every pixel samples uv (0, 0), the top-left texel of the
+    # 4x4 texture shader, whose centre is uv (0.125, 0.125): colour (0.125, 0.125, 0, 1), bytes
+    # round(0.125 * 255) = round(31.875) = 32.
     effect = load_text(SPECULAR, "spec.fx")
-    with pytest.raises(UsageError, match="reads TEXCOORD1, which mesh 'quad' does not have"):
-        build_frame(effect, "U", "quad", (4, 4))
+    frame = build_frame(effect, "U", "quad", (4, 4))
+    image = InterpBackend().render(frame)
+    assert tuple(int(c) for c in image[1, 2]) == (32, 32, 0, 255)
 
 
 def test_fixed_function_vertex_stage_passes_the_mesh_diffuse_to_the_pixels() -> None:

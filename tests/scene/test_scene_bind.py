@@ -167,3 +167,10 @@ def test_array_set_with_the_wrong_count_names_the_count():
         _bind([Parameter("C", c)], [_u("C", c)], sets={"C": "1,2,3,4"})
     with pytest.raises(UsageError, match="got 1$"):  # a D3DCOLOR is one number here, not a colour
         _bind([Parameter("C", c)], [_u("C", c)], sets={"C": "0xff00ff00"})
+
+
+def test_viewportpixelsize_is_the_frame_size_in_pixels():
+    ctx = SceneContext(SceneMatrices(), viewport=(640, 480))
+    p = Parameter("Vp", Type("float", (2,)), "ViewportPixelSize")
+    out = bind_pass(_effect(p), _pass(_u("Vp", Type("float", (2,)))), ctx)
+    np.testing.assert_array_equal(out["Vp"], [640.0, 480.0])

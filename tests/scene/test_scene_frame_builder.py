@@ -3,24 +3,32 @@
 import numpy as np
 import pytest
 
-from ffpipe.diagnostics import EffectError, Source, UsageError
-from ffpipe.ir.module import Effect, Parameter, Pass, Technique
-from ffpipe.ir.nodes import INPUT, UNIFORM, Program, Var
-from ffpipe.ir.types import FLOAT3, FLOAT4, FLOAT4X4
-from ffpipe.scene.frame_builder import build_frame
+from ffpipe.diagnostics import Diagnostics, UsageError
+from ffpipe.ffp.device import DEFAULT_DEVICE, lower_technique
+from ffpipe.frame import Geometry
+from ffpipe.load import load_text
+from ffpipe.scene.bind import UniformBinder
+from ffpipe.scene.camera import SceneMatrices
+from ffpipe.scene.frame_builder import bind_draw, build_frame, with_default_elements
+from ffpipe.scene.semantics import SceneContext
+
+EFFECT = """
+float4x4 Wvp : WORLDVIEWPROJECTION;
+float3 Light = {1, 0, -1};
+float4 vs(float4 p : POSITION) : POSITION { return mul(p, Wvp) + float4(Light, 0) * 0; }
+float4 vs_uv(float4 p : POSITION, float2 uv : TEXCOORD1) : POSITION { return mul(p, Wvp) + uv.xyxy * 0; }
+technique Main {
+    pass P0 { VertexShader = compile vs_2_0 vs(); TextureFactor = 0xffffffff;
+              ColorOp[0] = SelectArg1; ColorArg1[0] = TFactor; }
+    pass P1 { TextureFactor = 0x80808080; }
+}
+technique Other { pass P1 { VertexShader = compile vs_2_0 vs(); ColorOp[0] = SelectArg1; ColorArg1[0] = TFactor; } }
+technique Uv { pass P { VertexShader = compile vs_2_0 vs_uv(); } }
+"""
 
 
-def _effect(vertex_inputs=("POSITION0",), lowered=True):
-    vs = Program("vertex", "vs", inputs=[Var(s.lower(), FLOAT4, INPUT, s) for s in vertex_inputs],
-                 uniforms=[Var("Wvp", FLOAT4X4, UNIFORM), Var("Light", FLOAT3, UNIFORM)])
-    fs = Program("fragment", "fs", uniforms=[Var("ffp_tfactor", FLOAT4, UNIFORM)])
-    p0 = Pass("P0", vertex=vs, fragment=fs if lowered else None,
-              constants={"ffp_tfactor": (1.0, 1.0, 1.0, 1.0)})
-    p1 = Pass("P1", vertex=vs, fragment=fs, constants={"ffp_tfactor": (0.5, 0.5, 0.5, 0.5)})
-    params = {"Wvp": Parameter("Wvp", FLOAT4X4, "WORLDVIEWPROJECTION"),
-              "Light": Parameter("Light", FLOAT3, value=(1.0, 0.0, -1.0))}
-    return Effect(Source("e.fx", ""), parameters=params,
-                  techniques=[Technique("Main", [p0, p1]), Technique("Other", [p1])])
+def _effect():
+    return load_text(EFFECT, "e.fx")
 
 
 def test_frame_has_one_bound_draw_pass_per_pass():
@@ -29,8 +37,9 @@ def test_frame_has_one_bound_draw_pass_per_pass():
     assert frame.size == (8, 4) and frame.pixel_center == "gl" and frame.clear_color == (0.1, 0.2, 0.3, 1.0)
     assert [d.pass_.name for d in frame.draws[0].passes] == ["P0", "P1"]
     np.testing.assert_array_equal(frame.draws[0].passes[0].uniforms["Wvp"], np.eye(4))  # the quad's identity camera
+    # P1 sets TextureFactor 0x80808080 and inherits P0's stage states and vertex shader: 128/255 per channel
+    np.testing.assert_array_equal(frame.draws[0].passes[1].uniforms["ffp_tfactor"], [np.float32(128 / 255)] * 4)
     np.testing.assert_array_equal(frame.draws[0].passes[1].uniforms["Light"], [0, 1, 0])
-    np.testing.assert_array_equal(frame.draws[0].passes[1].uniforms["ffp_tfactor"], [0.5] * 4)
     assert len(frame.draws[0].geometry.indices) == 2
 
 
@@ -55,14 +64,19 @@ def test_unknown_technique_lists_the_available_ones():
         build_frame(_effect(), "Mian", "quad", (4, 4))
 
 
-def test_attribute_the_mesh_lacks_is_a_usage_error():
-    with pytest.raises(UsageError, match="reads TEXCOORD1, which mesh 'quad' does not have"):
-        build_frame(_effect(("POSITION0", "TEXCOORD1")), "Main", "quad", (4, 4))
+def test_an_element_the_mesh_lacks_reads_zero_zero_zero_one():
+    # The quad has no TEXCOORD1: the vertex program reads the default (0, 0, 0, 1), cut to its float2.
+    frame = build_frame(_effect(), "Uv", "quad", (4, 4))
+    np.testing.assert_array_equal(frame.draws[0].geometry.attributes["TEXCOORD1"], [[0, 0]] * 4)
 
 
-def test_unlowered_pass_is_reported():
-    with pytest.raises(EffectError, match="must be lowered"):
-        build_frame(_effect(lowered=False), "Main", "quad", (4, 4))
+def test_a_mesh_without_a_position_is_a_usage_error():
+    effect = _effect()
+    passes = lower_technique(effect, effect.techniques[0], DEFAULT_DEVICE, Diagnostics())
+    geometry = Geometry({"NORMAL0": np.zeros((3, 3), np.float32)}, np.array([[0, 1, 2]], np.int32))
+    with pytest.raises(UsageError, match="pass 'P0' reads POSITION0, which the vertices lack"):
+        bind_draw(effect, passes, geometry, UniformBinder(effect, SceneContext(SceneMatrices())), None,
+                  "the vertices")
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -87,12 +101,10 @@ def test_an_unnamed_technique_is_picked_by_its_index_label():
 
 
 def test_a_missing_diffuse_colour_is_white_for_every_vertex():
-    from ffpipe.frame import Geometry
-    from ffpipe.scene.frame_builder import with_default_colors
-
+    effect = load_text("float4 vs(float4 p : POSITION, float4 c : COLOR0) : POSITION { return p * c; }"
+                       "technique T { pass P { VertexShader = compile vs_2_0 vs(); } }", "c.fx")
     geometry = Geometry({"POSITION0": np.zeros((3, 4), np.float32)}, np.array([[0, 1, 2]], np.int32))
     assert geometry.vertex_count == 3
-    tech = _effect(("POSITION0", "COLOR0")).techniques[0]
-    colors = with_default_colors(geometry, tech.passes).attributes["COLOR0"]
+    colors = with_default_elements(geometry, effect.techniques[0].passes).attributes["COLOR0"]
     np.testing.assert_array_equal(colors, np.ones((3, 4)))
     assert "COLOR0" not in geometry.attributes  # the mesh itself is unchanged
