@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..diagnostics import Diagnostics, Span, UsageError
+from ..diagnostics import Diagnostics, EffectError, Span, UsageError
 from ..ffp.device import DEFAULT_DEVICE
 from ..ffp.states import MISSING_VERTEX_COLORS
 from ..frame import PIXEL_CENTER_MODES, Draw, DrawPass, Frame, Geometry
