@@ -54,11 +54,12 @@ float4 Gen(float2 uv : POSITION, float2 ts : PSIZE) : COLOR { return float4(uv, 
 
 
 def test_fixed_function_pass_on_a_mesh_without_specular_renders_the_default_specular() -> None:
-    # The quad has COLOR0 and no COLOR1: the fixed vertex stage reads COLOR1, which the frame builder supplies
-    # as (0, 0, 0, 1); selecting it gives black with alpha 255 (the documentation's white would give 255s).
+    # The quad has COLOR0 and no COLOR1: the pass is lowered for the quad's vertex format, so the fixed vertex
+    # stage does not read COLOR1 and hands on the default specular (0, 0, 0, 1); selecting it gives black with
+    # alpha 255 (the documentation's white would give 255s).
     effect = load_text(SPECULAR, "spec.fx")
     frame = build_frame(effect, "T", "quad", (4, 4))
-    np.testing.assert_array_equal(frame.draws[0].geometry.attributes["COLOR1"], [[0, 0, 0, 1]] * 4)
+    assert "COLOR1" not in frame.draws[0].geometry.attributes
     image = InterpBackend().render(frame)
     assert tuple(int(c) for c in image[2, 2]) == (0, 0, 0, 255)
 
