@@ -24,7 +24,9 @@ class ParamRef:
 
 @dataclass
 class Parameter:
-    """A uniform. `value` is the initializer as float numbers (row-major), or None."""
+    """A uniform. `value` is the initializer as float numbers (row-major; an array's elements in order), or
+    None. `register` is the constant register the effect asked for (`c4` from `: register(c4)`) and
+    `packoffset` its packing offset (`c0.y`); both are recorded as written and do not change binding."""
 
     name: str
     type: Type
@@ -32,6 +34,8 @@ class Parameter:
     annotations: dict[str, object] = field(default_factory=dict)
     value: tuple[float, ...] | None = None
     span: Span | None = None
+    register: str | None = None
+    packoffset: str | None = None
 
 
 @dataclass
@@ -71,6 +75,7 @@ class SamplerDecl:
     texture: str | None = None
     states: dict[str, StateValue] = field(default_factory=dict)
     span: Span | None = None
+    register: str | None = None  # `: register(s2)` as written
 
 
 @dataclass

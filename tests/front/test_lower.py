@@ -205,7 +205,8 @@ def test_compound_assignment_reads_the_target():
 
 def test_several_declarations_per_line_with_and_without_initializer():
     program = vertex("    float a = 1, b, c = a + 2;\n    return p * c;")
-    assert irtext.program(program).splitlines()[:3] == ["a = 1", "b = 0", "c = (a + 2)"]
+    # a is known to be 1 where c is declared, so c = 1 + 2 folds to 3
+    assert irtext.program(program).splitlines()[:3] == ["a = 1", "b = 0", "c = 3"]
 
 
 def test_user_functions_are_inlined():
@@ -473,7 +474,7 @@ def test_constant_for_loops_are_unrolled():
     )
     assert irtext.program(program).splitlines() == [
         "acc = float4(0,0,0,0)",
-        "acc = (acc + (p * 0))",
+        "acc = (float4(0,0,0,0) + (p * 0))",  # acc is still the known zero in the first iteration
         "acc = (acc + (p * 1))",
         "acc = (acc + (p * 2))",
         "acc.x = (acc.x + 4)",
@@ -483,7 +484,7 @@ def test_constant_for_loops_are_unrolled():
 
 
 def test_a_loop_with_a_non_constant_bound_is_an_error():
-    with pytest.raises(EffectError, match="the condition of a for loop must be constant"):
+    with pytest.raises(EffectError, match="the condition of a for loop must be known when the shader is compiled"):
         parse(
             vertex_effect("    float4 acc = 0;\n    for (int i = 0; i < p.x; i++) acc += p;\n    return acc;")
         ).require_valid_techniques()

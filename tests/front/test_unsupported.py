@@ -1,4 +1,5 @@
-"""HLSL constructs ffpipe does not lower are named as such, at the keyword, instead of a parse error."""
+"""HLSL constructs ffpipe does not lower are named as such, at their location, and `ffpipe compile` exits
+with code 2 and no traceback."""
 
 from __future__ import annotations
 
@@ -6,22 +7,34 @@ import re
 
 import pytest
 
-from .conftest import error, vertex_effect
+from ffpipe.cli import main
+
+from .conftest import vertex_effect
+
+CASES = [
+    # (body of a vertex shader f(p), the text the caret is under, the message)
+    ("    float i = 0;\n    while (i < p.x) { i += 1; }\n    return p;", "< p.x",
+     "the condition of a while loop must be known when the shader is compiled"),
+    ("    float4 q = p;\n    for (int i = 0; i < 300; i++) q += 1;\n    return q;", "for",
+     "the loop runs more than 256 times (loops are unrolled)"),
+    ("    continue;\n    return p;", "continue", "'continue' outside a loop"),
+    ("    return tex1Dgrad(S, p.x, 0, 0);", "tex1Dgrad", "unknown function 'tex1Dgrad'"),
+    ("    float4 m[2][2];\n    return p;", "[2];", "unexpected '['"),  # arrays of arrays
+    ("    return asm;", "asm", "'asm': an asm block is a shader"),
+]
 
 
-@pytest.mark.parametrize(("body", "keyword", "why"), [
-    ("    float i = 0;\n    while (i < 3) { i += 1; }\n    return p;", "while", "while loops are not supported"),
-    ("    float i = 0;\n    do { i += 1; } while (i < 3);\n    return p;", "do", "do-while loops are not supported"),
-    ("    for (int i = 0; i < 3; i++) { if (i > 1) break; }\n    return p;", "break", "break is not supported"),
-    ("    switch (1) { default: return p; }", "switch", "switch statements are not supported"),
-])
-def test_unsupported_statement_is_named_at_its_keyword(body, keyword, why):
-    text = vertex_effect(body)
-    message = error(text)
+@pytest.mark.parametrize(("body", "at", "message"), CASES)
+def test_refused_construct_is_named_at_its_location_with_exit_code_2(body, at, message, tmp_path, capsys):
+    text = "sampler S;\n" + vertex_effect(body)
+    path = tmp_path / "t.fx"
+    path.write_text(text)
+    code = main(["compile", str(path), "-o", str(tmp_path)])
+    err = capsys.readouterr().err
     lines = text.splitlines()
-    line, match = next((n, m) for n, t in enumerate(lines, 1) if (m := re.search(rf"\b{keyword}\b", t)))
-    col = match.start() + 1
-    head, source, caret = message.splitlines()[:3]
-    assert head.startswith(f"t.fx:{line}:{col}: error: '{keyword}': {why}")
+    line, match = next((n, m) for n, t in enumerate(lines, 1) if n > 3 and (m := re.search(re.escape(at), t)))
+    head, source, caret = err.splitlines()[:3]
+    assert code == 2 and "Traceback" not in err
+    assert head.startswith(f"{path}:{line}:{match.start() + 1}: error: ") and message in head, err
     assert source.strip() == lines[line - 1].strip()
-    assert caret.strip() == "^" + "~" * (len(keyword) - 1)
+    assert caret.strip().startswith("^")

@@ -134,6 +134,7 @@ class Declarator:
     init: Expr | None
     span: Span
     semantic: str | None = None
+    array_size: Expr | None = None
 
 
 @dataclass
@@ -192,6 +193,48 @@ class ForStmt(Stmt):
 
 
 @dataclass
+class WhileStmt(Stmt):
+    cond: Expr
+    body: Stmt
+    span: Span
+
+
+@dataclass
+class DoStmt(Stmt):
+    """`do body while (cond);`: the body runs before the first test."""
+
+    body: Stmt
+    cond: Expr
+    span: Span
+
+
+@dataclass
+class BreakStmt(Stmt):
+    span: Span
+
+
+@dataclass
+class ContinueStmt(Stmt):
+    span: Span
+
+
+@dataclass
+class SwitchGroup:
+    """Statements after one or more labels; a label is a case value, or None for `default`."""
+
+    labels: list[Expr | None]
+    stmts: list[Stmt]
+    span: Span
+
+
+@dataclass
+class SwitchStmt(Stmt):
+    selector: Expr
+    groups: list[SwitchGroup]
+    span: Span
+
+
+@dataclass
 class Block(Stmt):
     stmts: list[Stmt]
     span: Span
@@ -216,6 +259,7 @@ class Field:
     semantic: str | None
     span: Span
     semantic_span: Span | None = None
+    array_size: Expr | None = None
 
 
 @dataclass
@@ -234,6 +278,7 @@ class FuncParam:
     default: Expr | None
     span: Span
     semantic_span: Span | None = None
+    array_size: Expr | None = None
 
 
 @dataclass
@@ -257,6 +302,17 @@ class SamplerBlock(Expr):
 
 
 @dataclass
+class Binding:
+    """`: register(c4)` (`kind` "register", `value` "c4", `profile` for `register(vs, c4)`) or
+    `: packoffset(c0.y)` (`kind` "packoffset")."""
+
+    kind: str
+    value: str
+    span: Span
+    profile: str | None = None
+
+
+@dataclass
 class GlobalDecl:
     storage: list[str]
     type_name: str
@@ -266,7 +322,18 @@ class GlobalDecl:
     init: Expr | None
     span: Span
     type_span: Span
+    array_size: Expr | None = None
+    bindings: list[Binding] = field(default_factory=list)
 
+
+@dataclass
+class AsmBlock(Expr):
+    """`asm { ... }`: a shader in D3D9 assembly, kept as the text between the braces. `body_span` is where
+    that text starts (the character after `{`)."""
+
+    text: str
+    span: Span
+    body_span: Span
 
 # State values.
 
@@ -304,6 +371,15 @@ class SVCompile(StateValueExpr):
     span: Span
     profile_span: Span
     entry_span: Span
+
+
+@dataclass
+class SVElement(StateValueExpr):
+    """`(name[index])`, `<name[index]>` or `name[index]`: an element of a shader array."""
+
+    name: str
+    index: Expr
+    span: Span
 
 
 @dataclass

@@ -45,6 +45,31 @@ def contains_return(stmt: ast.Stmt | None) -> bool:
     return any(isinstance(n, ast.ReturnStmt) for n in _children(stmt))
 
 
+_LOOPS = (ast.ForStmt, ast.WhileStmt, ast.DoStmt)
+
+
+def _own(node: object, kind: type, opaque: tuple[type, ...]) -> bool:
+    """Whether `node` holds a `kind` statement outside the constructs in `opaque` (which own their own)."""
+    if isinstance(node, kind):
+        return True
+    if isinstance(node, list):
+        return any(_own(n, kind, opaque) for n in node)
+    if not dataclasses.is_dataclass(node) or isinstance(node, (type, opaque)):
+        return False
+    return any(_own(getattr(node, f.name), kind, opaque) for f in dataclasses.fields(node)
+               if not f.name.endswith("span"))
+
+
+def contains_break(stmt: object) -> bool:
+    """A `break` that leaves the construct around `stmt` (not one inside a nested loop or switch)."""
+    return _own(stmt, ast.BreakStmt, (*_LOOPS, ast.SwitchStmt))
+
+
+def contains_continue(stmt: object) -> bool:
+    """A `continue` of the loop around `stmt` (a switch passes it on; a nested loop keeps its own)."""
+    return _own(stmt, ast.ContinueStmt, _LOOPS)
+
+
 def always_returns(stmts: list[ast.Stmt]) -> bool:
     for s in stmts:
         if isinstance(s, ast.ReturnStmt):

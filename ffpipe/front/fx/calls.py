@@ -56,7 +56,7 @@ class CallLowerer(StatementLowerer):
         inner = Scope()
         copy_out: list[tuple[LTarget | StructVar, Var | StructVar, Span]] = []
         for i, p in enumerate(fn.params):
-            t = self.env.resolve_type(p.type_name, p.span)
+            t = self.sized(self.env.resolve_type(p.type_name, p.span), p.array_size, p.span)
             arg = node.args[i] if i < len(node.args) else p.default
             assert arg is not None
             quals = set(p.qualifiers)
@@ -101,7 +101,7 @@ class CallLowerer(StatementLowerer):
         if p.name not in writes and isinstance(value, (Const, Ref)):
             return value.var if isinstance(value, Ref) else value
         local = b.var(f"{fn_name}_{p.name}" if b.call_stack else p.name, t, LOCAL, p.span)
-        b.emit(Assign(local, value, None, where))
+        self._store(local, value, where, what)
         return local
 
     def _inline_body(self, fn: ast.FunctionDef, scope: Scope, result: Var | StructVar | None) -> None:
@@ -113,7 +113,9 @@ class CallLowerer(StatementLowerer):
             flag = b.var(f"{fn.name}_returned", BOOL, LOCAL, fn.span)
             b.emit(Assign(flag, Const(BOOL, (0.0,)), None, fn.span))
         b.call_stack.append(fn.name)
+        b.begin_speculation()
         try:
             self._block(fn.body.stmts, Scope(scope), InlineFrame(fn, result, flag))
         finally:
             b.call_stack.pop()
+            b.end_speculation()

@@ -9,7 +9,7 @@ from ...diagnostics import Diagnostics, EffectError, Span, suggest
 from ...ir import nodes as ir
 from ...ir.module import Parameter
 from ...ir.nodes import INPUT, LOCAL, OUTPUT, SAMPLER, UNIFORM, Const, Program, Var
-from ...ir.types import SAMPLER2D, Type, parse_type_name
+from ...ir.types import INT, SAMPLER2D, Type, parse_type_name
 from . import ast
 from .structs import Binding, HType, StructType, StructVar
 
@@ -87,9 +87,25 @@ _RESERVED = {
 }
 
 
+def _assigned(stmts: list[ir.Stmt]) -> set[int]:
+    """ids of the variables a statement list assigns, in nested branches too."""
+    out: set[int] = set()
+    for s in stmts:
+        if isinstance(s, ir.Assign):
+            out.add(id(s.target))
+        elif isinstance(s, ir.If):
+            out |= _assigned(s.then_body) | _assigned(s.else_body)
+    return out
+
+
 class ProgramBuilder:
     """The Program being built: unique variable names, lazily created uniforms and samplers, the current
-    statement list (`If` bodies push a new one)."""
+    statement list (`If` bodies push a new one).
+
+    It also knows the value of every variable whose last assignment, on every path to the current point,
+    stored a constant (`known`): loops are unrolled by evaluating their conditions with these values. A
+    branch forgets what it assigns. A body guarded only by exit flags (`break`, `return`) keeps what it
+    learns, as code after it runs only on the same path, until the loop or function ends (`speculating`)."""
 
     def __init__(self, stage: str, name: str, span: Span | None, taken: set[str]):
         self.program = Program(stage, name, span=span)
@@ -99,6 +115,10 @@ class ProgramBuilder:
         self.out: list[ir.Stmt] = self.program.body
         self.consts: set[int] = set()
         self.call_stack: list[str] = []
+        self.constant_arrays: dict[int, Var] = {}
+        self.known: dict[int, Const] = {}
+        self.speculated: list[set[int]] = []
+        self.continue_flags: set[int] = set()  # cleared at each iteration, so never speculated on
 
     def _unique(self, name: str) -> str:
         base = name.replace("__", "_").strip("_") or "v"
@@ -137,36 +157,94 @@ class ProgramBuilder:
             self.program.samplers.append(v)
         return self.samplers[name]
 
+    def constant_array(self, value: Const, name: str, span: Span | None) -> Var:
+        """A local array holding a constant one (a `static const` array read with a run-time index), filled
+        once at the start of the program."""
+        if id(value) not in self.constant_arrays:
+            v = self.var(name, value.type, LOCAL, span)
+            size = value.type.element.size
+            fill = [ir.Assign(v, Const(value.type.element, value.value[k * size : (k + 1) * size]), None, span,
+                              Const(INT, (float(k),))) for k in range(value.type.length or 0)]
+            self.program.body[0:0] = fill
+            self.constant_arrays[id(value)] = v
+        return self.constant_arrays[id(value)]
+
     def emit(self, stmt: ir.Stmt) -> None:
+        if isinstance(stmt, ir.Assign):
+            whole = stmt.mask is None and stmt.index is None
+            if whole and isinstance(stmt.value, Const) and not stmt.target.type.is_array:
+                self.known[id(stmt.target)] = stmt.value
+            else:
+                self.known.pop(id(stmt.target), None)
         self.out.append(stmt)
 
-    def nested(self) -> _Nested:
-        return _Nested(self)
+    def known_value(self, var: Var) -> Const | None:
+        return self.known.get(id(var))
+
+    def nested(self, flags: set[int] | None = None) -> _Nested:
+        """A branch body (what it assigns is unknown after it). With `flags`, the ids of the exit flags that
+        alone guard it, the body is speculative: what it learns stays known, except about the flags, until
+        the enclosing construct ends (`end_speculation`)."""
+        return _Nested(self, flags)
+
+    def begin_speculation(self) -> None:
+        self.speculated.append(set())
+
+    def end_speculation(self) -> None:
+        """Forget what bodies guarded by this construct's exit flags learnt (code after it runs either way)."""
+        done = self.speculated.pop()
+        for v in done:
+            self.known.pop(v, None)
+        if self.speculated:
+            self.speculated[-1] |= done
 
 
 class _Nested:
     """`with builder.nested() as body:` collects the statements of an If branch."""
 
-    def __init__(self, builder: ProgramBuilder):
+    def __init__(self, builder: ProgramBuilder, flags: set[int] | None):
         self.builder = builder
+        self.flags = flags
         self.body: list[ir.Stmt] = []
 
     def __enter__(self) -> list[ir.Stmt]:
         self.saved = self.builder.out
+        self.saved_known = dict(self.builder.known)
         self.builder.out = self.body
         return self.body
 
     def __exit__(self, *exc: object) -> None:
-        self.builder.out = self.saved
+        b = self.builder
+        b.out = self.saved
+        assigned = _assigned(self.body)
+        if self.flags is None or not b.speculated:
+            b.known = self.saved_known
+            assigned_now = assigned
+        else:  # speculative: keep what the body learnt, except about exit flags
+            b.speculated[-1] |= assigned
+            assigned_now = assigned & self.flags
+        for v in assigned_now:
+            b.known.pop(v, None)
+
+
+@dataclass
+class LoopFrame:
+    """A loop or switch being unrolled: the flags its `break` and (for a loop) `continue` set."""
+
+    is_switch: bool
+    broke: Var | None
+    cont: Var | None = None
 
 
 @dataclass
 class InlineFrame:
-    """The function being inlined: where its return value goes and the flag guarding early returns."""
+    """The function being inlined: where its return value goes, the flag guarding early returns, and the
+    loops and switches open in it (innermost last)."""
 
     fn: ast.FunctionDef
     result: Var | StructVar | None
     flag: Var | None
+    loops: list[LoopFrame] = field(default_factory=list)
 
 
 class LowererBase:

@@ -56,6 +56,19 @@ def with_base(expr: Expr, base: str) -> Expr:
     return convert(expr, expr.type.with_base(base))
 
 
+def components(expr: Expr) -> list[Expr]:
+    """The scalar components of a value in order (row-major for a matrix), folded for a constant."""
+    t = expr.type
+    if isinstance(expr, Const):
+        return [Const(Type(t.base), (v,)) for v in expr.value]
+    if t.shape == ():
+        return [expr]
+    if t.is_vector:
+        return [Index(expr, i, Type(t.base)) for i in range(t.size)]
+    rows = [Index(expr, r, Type(t.base, (t.cols,))) for r in range(t.rows)]
+    return [Index(row, c, Type(t.base)) for row in rows for c in range(t.cols)]
+
+
 def _describe(t: Type) -> str:
     return "a sampler" if t.is_sampler else str(t)
 
@@ -63,6 +76,9 @@ def _describe(t: Type) -> str:
 def check_numeric(expr: Expr, span: Span, what: str) -> None:
     if expr.type.is_sampler:
         raise EffectError(f"{what} needs a number, vector or matrix, not a sampler", span)
+    if expr.type.is_array:
+        raise EffectError(f"{what} needs a number, vector or matrix, not the array {expr.type}; "
+                          "index it (A[i])", span)
 
 
 def coerce(expr: Expr, to: Type, span: Span, diagnostics: Diagnostics, what: str = "value") -> Expr:
@@ -70,7 +86,7 @@ def coerce(expr: Expr, to: Type, span: Span, diagnostics: Diagnostics, what: str
     src = expr.type
     if src == to:
         return expr
-    if src.is_sampler or to.is_sampler:
+    if src.is_sampler or to.is_sampler or src.is_array or to.is_array:
         raise EffectError(f"cannot use {_describe(src)} as {_describe(to)} ({what})", span)
     if src.shape == to.shape or src.shape == ():
         return convert(expr, to)
@@ -83,7 +99,7 @@ def coerce(expr: Expr, to: Type, span: Span, diagnostics: Diagnostics, what: str
 def cast(expr: Expr, to: Type, span: Span) -> Expr:
     """An explicit `(type)x`: like `coerce` but truncation is intended, so no warning."""
     src = expr.type
-    if src.is_sampler or to.is_sampler:
+    if src.is_sampler or to.is_sampler or src.is_array or to.is_array:
         raise EffectError(f"cannot cast {_describe(src)} to {_describe(to)}", span)
     if not reshape_allowed(src, to):
         raise EffectError(f"cannot cast {src} to {to}", span)
@@ -136,6 +152,10 @@ def binary(op: str, left: Expr, right: Expr, span: Span, diagnostics: Diagnostic
         folded = _fold_binary(op, left, right, result)
         if folded is not None:
             return folded
+    if op in LOGIC and result.shape == ():  # true && x is x, false || x is x; false && x, true || x fold
+        for known, other in ((left, right), (right, left)):
+            if isinstance(known, Const):
+                return other if bool(known.value[0]) == (op == "&&") else known
     return Binary(op, left, right, result)
 
 

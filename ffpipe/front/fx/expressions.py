@@ -8,11 +8,11 @@ from abc import ABC, abstractmethod
 from ...diagnostics import EffectError, Span, suggest
 from ...ir import nodes as ir
 from ...ir.nodes import Const, Expr, Ref, Select, Var
-from ...ir.types import BOOL, FLOAT, INT, Type, vec
+from ...ir.types import BOOL, FLOAT, INT, Type, array, vec
 from . import ast
 from .context import InlineFrame, LowererBase, Scope
 from .conversions import arithmetic_base, binary, cast, check_numeric, coerce, convert, match_shapes, unary, with_base
-from .structs import StructType, StructVal, StructVar, Value, stored_value, struct_field, zero_value
+from .structs import HType, StructType, StructVal, StructVar, Value, stored_value, struct_field, zero_value
 from .swizzles import matrix_elements, swizzle, swizzle_components
 
 
@@ -24,6 +24,8 @@ class ExpressionLowerer(LowererBase, ABC):
 
     def constant(self, node: ast.Expr, t: Type | None, what: str) -> Const:
         """Evaluate an initializer: numbers, `{...}` lists, constructors, simple arithmetic."""
+        if isinstance(node, (ast.SVCompile, ast.AsmBlock)):
+            raise EffectError("a shader is a value only of a VertexShader or PixelShader variable", node.span)
         if isinstance(node, ast.InitList):
             values = tuple(v for item in node.items for v in self.constant(item, None, what).value)
             if t is None:
@@ -50,11 +52,61 @@ class ExpressionLowerer(LowererBase, ABC):
         return value
 
     def value(self, node: ast.Expr, scope: Scope, ctx: InlineFrame | None) -> Expr:
-        """A non-struct value."""
+        """A non-struct, non-array value."""
+        v = self.storage_value(node, scope, ctx)
+        if v.type.is_array:
+            raise EffectError(f"the array {v.type} cannot be used as a whole here; index it (A[i])", node.span)
+        return v
+
+    def storage_value(self, node: ast.Expr, scope: Scope, ctx: InlineFrame | None) -> Expr:
+        """A non-struct value, arrays included (what an index, a copy or an array argument takes)."""
         v = self._need(self.expr(node, scope, ctx), node.span)
         if isinstance(v, StructVal):
             raise EffectError(f"a {v.stype.name} struct cannot be used here", node.span)
         return v
+
+    def sized(self, t: HType, size: ast.Expr | None, span: Span) -> HType:
+        """`t`, or an array of `t` when the declaration gives a size (`float4 C[4]`)."""
+        if size is None:
+            return t
+        if isinstance(t, StructType) or t.is_sampler or t.is_array:
+            raise EffectError(f"arrays of {'samplers' if isinstance(t, Type) and t.is_sampler else t} are "
+                              "not supported", span)
+        return array(t, self.array_length(size))
+
+    def array_length(self, size: ast.Expr) -> int:
+        """The length a declaration's `[size]` gives: a constant whole number, at least 1."""
+        n = self.value(size, Scope(), None)
+        if not isinstance(n, Const) or n.type.shape != () or n.value[0] != int(n.value[0]) or n.value[0] < 1:
+            raise EffectError("an array size must be a constant whole number of at least 1", size.span)
+        return int(n.value[0])
+
+    def _element(self, base: Expr, node: ast.IndexExpr, scope: Scope, ctx: InlineFrame | None) -> Expr:
+        """`A[i]` for an array value: a constant element, or an ArrayIndex (a float index truncates, as an
+        HLSL conversion to int does; a run-time index out of range reads the nearest element)."""
+        t = base.type
+        index = self.array_index(node.index, t, scope, ctx)
+        if isinstance(index, Const):
+            k, size = int(index.value[0]), t.element.size
+            if isinstance(base, Const):
+                return Const(t.element, base.value[k * size : (k + 1) * size])
+        if isinstance(base, Const):
+            name = node.base.name if isinstance(node.base, ast.Name) else "array"
+            base = Ref(self._builder(node.span).constant_array(base, name, node.span))
+        if not isinstance(base, Ref):  # pragma: no cover - arrays are only ever named
+            raise EffectError("only a named array can be indexed", node.span)
+        return ir.ArrayIndex(base.var, index)
+
+    def array_index(self, node: ast.Expr, t: Type, scope: Scope, ctx: InlineFrame | None) -> Expr:
+        """The int index of an element of array type `t`; a constant one is checked against the length."""
+        index = self.value(node, scope, ctx)
+        if index.type.shape != () or index.type.is_sampler:
+            raise EffectError(f"an array index must be a scalar, got {index.type}", node.span)
+        index = convert(index, INT)
+        if isinstance(index, Const) and not 0 <= index.value[0] < (t.length or 0):
+            raise EffectError(f"index {int(index.value[0])} is out of range for {t} (0..{(t.length or 0) - 1})",
+                              node.span)
+        return index
 
     def expr(self, node: ast.Expr, scope: Scope, ctx: InlineFrame | None) -> Value | None:
         if isinstance(node, ast.Number):
@@ -68,8 +120,10 @@ class ExpressionLowerer(LowererBase, ABC):
         if isinstance(node, ast.Member):
             return self._member(node, scope, ctx)
         if isinstance(node, ast.IndexExpr):
-            base = self.value(node.base, scope, ctx)
+            base = self.storage_value(node.base, scope, ctx)
             t = base.type
+            if t.is_array:
+                return self._element(base, node, scope, ctx)
             if t.is_matrix:
                 i = self._const_index(node.index, t.rows, str(t))
                 row = vec(t.cols, t.base)
@@ -112,6 +166,8 @@ class ExpressionLowerer(LowererBase, ABC):
 
     def _name(self, node: ast.Name, scope: Scope) -> Value:
         bound = scope.lookup(node.name)
+        if isinstance(bound, Var) and self.b is not None and (known := self.b.known_value(bound)) is not None:
+            return known
         if isinstance(bound, (Var, StructVar)):
             return stored_value(bound)
         if bound is not None:

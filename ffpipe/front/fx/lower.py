@@ -4,15 +4,17 @@ samplers, techniques and passes with resolved states, and a Program for every `c
 from __future__ import annotations
 
 import os
+import re
 
 from ...diagnostics import Diagnostics, EffectError, Source, Span, suggest
 from ...ffp import states as S
 from ...ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateValue, Technique, TextureDecl
 from ...ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
-from ...ir.types import FLOAT4, Type
+from ...ir.types import FLOAT4, SAMPLER2D, Type
 from . import ast
 from .context import GlobalEnv, ProgramBuilder, Scope
 from .program import HlslLowerer, referenced_vars
+from .shaders import SHADER_TYPES, ShaderTable
 from .state_values import StateResolver
 from .structs import StructType, zero_value
 
@@ -21,6 +23,9 @@ PIXEL_PROFILES = ("ps_1_1", "ps_1_2", "ps_1_3", "ps_1_4", "ps_2_0", "ps_2_a", "p
 # Annotation names that give a texture's image file (the DirectX SDK and FX Composer spellings).
 RESOURCE_ANNOTATIONS = ("resourcename", "name", "file")
 TEXTURE_SHADER_INPUTS = ("POSITION0", "PSIZE0")
+# `register(...)` names: a float (c), int (i) or bool (b) constant register, or a sampler (s).
+_REGISTER = re.compile(r"([cibs])([0-9]+)")
+_PACKOFFSET = re.compile(r"c[0-9]+(?:\.[xyzw])?")
 
 
 class EffectLowerer:
@@ -32,10 +37,11 @@ class EffectLowerer:
         self.env = GlobalEnv()
         self.defined: dict[str, Span] = {}
         self.consts = HlslLowerer(self.env, diagnostics)
+        self.shaders = ShaderTable(self._compile, self._assemble, self._state_index)
         # The resolver sees the effect's tables as they fill, so a state can name any global declared before it.
         self.resolver = StateResolver(
             self._state_constant, self.effect.parameters, self.effect.textures, self.effect.samplers,
-            self._compile, self._inline_sampler,
+            self.shaders.resolve, self._inline_sampler,
         )
         self._inline_name = "sampler"
 
@@ -100,6 +106,7 @@ class EffectLowerer:
             assert t is not None
             if isinstance(t, Type) and t.is_sampler:
                 raise EffectError("a sampler cannot be a struct field", f.span)
+            t = self.consts.sized(t, f.array_size, f.span)
             fields.append((f.name, t, f.semantic, f.semantic_span or f.span))
         return StructType(item.name, fields)
 
@@ -115,6 +122,11 @@ class EffectLowerer:
     def _global(self, item: ast.GlobalDecl) -> tuple[TextureDecl, str, Span] | None:
         """Register one global; a texture shader's function is returned for compiling after all globals."""
         type_name = item.type_name
+        if type_name.lower() in SHADER_TYPES:
+            self.shaders.declare(item, self.consts.array_length(item.array_size) if item.array_size else None)
+            return None
+        if item.array_size is not None and (type_name.lower().startswith("texture") or type_name == "string"):
+            raise EffectError(f"arrays of {type_name} are not supported", item.array_size.span)
         if type_name.lower().startswith("texture"):
             return self._texture(item)
         if type_name == "string":
@@ -129,8 +141,11 @@ class EffectLowerer:
             )
         assert t is not None
         if t.is_sampler:
+            if item.array_size is not None:
+                raise EffectError("arrays of samplers are not supported", item.array_size.span)
             self._sampler(item)
             return None
+        t = self.consts.sized(t, item.array_size, item.span)
         if isinstance(item.init, ast.SamplerBlock):
             raise EffectError(f"sampler_state initializes a sampler, not {t}", item.init.span)
         init = None
@@ -146,10 +161,33 @@ class EffectLowerer:
             self._annotations(item.annotations),
             tuple(float(v) for v in init.value) if init is not None else None,
             item.span,
+            *self._bindings(item, t),
         )
         self.effect.parameters[item.name] = param
         self.env.parameters[item.name] = param
         return None
+
+    def _bindings(self, item: ast.GlobalDecl, t: Type) -> tuple[str | None, str | None]:
+        """The register and packing offset a declaration asks for, checked against its type."""
+        register = packoffset = None
+        for binding in item.bindings:
+            value = binding.value.lower()
+            if binding.kind == "packoffset":
+                if not _PACKOFFSET.fullmatch(value):
+                    raise EffectError(f"'{binding.value}' is not a packing offset (c<n> or c<n>.x..w)",
+                                      binding.span)
+                packoffset = value
+                continue
+            match = _REGISTER.fullmatch(value)
+            if match is None:
+                raise EffectError(f"'{binding.value}' is not a register: c<n>, i<n> or b<n> for a constant, "
+                                  "s<n> for a sampler", binding.span)
+            want = "s" if t.is_sampler else {"float": "c", "int": "i", "bool": "b"}[t.base]
+            if (match.group(1) == "s") != (want == "s") or (want != "s" and match.group(1) not in "cib"):
+                kind = "a sampler" if t.is_sampler else "a constant"
+                raise EffectError(f"register '{binding.value}' does not fit {kind} ({t})", binding.span)
+            register = value
+        return register, packoffset
 
     def _texture(self, item: ast.GlobalDecl) -> tuple[TextureDecl, str, Span] | None:
         if item.init is not None:
@@ -195,6 +233,7 @@ class EffectLowerer:
             decl.span = item.span
         else:
             raise EffectError("a sampler is initialized with sampler_state { ... }", item.init.span)
+        decl.register, _packoffset = self._bindings(item, SAMPLER2D)
         self.effect.samplers[item.name] = decl
         self.env.samplers.add(item.name)
 
@@ -281,6 +320,25 @@ class EffectLowerer:
                 sv.entry_span,
             )
         return self._program(stage, fn, sv.args, sv.span)
+
+    def _assemble(self, state: str, block: ast.AsmBlock) -> Program:
+        """A shader written in D3D9 assembly (`asm { ... }`); the hook for a shader-assembly front end."""
+        raise EffectError(f"{state} = asm {{ ... }}: shaders in D3D9 assembly are not supported yet; write the "
+                          "shader in HLSL", block.span)
+
+    def _state_index(self, expr: ast.Expr) -> int:
+        """The index of a shader array in a state: a constant, or a parameter read from its initializer."""
+        if isinstance(expr, ast.Name) and expr.name in self.effect.parameters:
+            param = self.effect.parameters[expr.name]
+            if param.value is None or param.type.size != 1:
+                raise EffectError(f"'{expr.name}' indexes a shader array, so it needs a scalar initializer "
+                                  "(the index is read when the effect is loaded)", expr.span)
+            value: tuple[float, ...] = param.value
+        else:
+            value = self._state_constant(expr)
+        if len(value) != 1 or value[0] != int(value[0]):
+            raise EffectError("a shader array index must be a whole number", expr.span)
+        return int(value[0])
 
     def _state_constant(self, expr: ast.Expr) -> tuple[float, ...]:
         value = self.consts.value(expr, Scope(), None)

@@ -100,10 +100,41 @@ class _ToAst(Transformer):
         return str(items[0])
 
     def field(self, items):
-        (type_name, _type_span), name, sem = items[-3:]
+        (type_name, _type_span), name, size, sem = items[-4:]
         return ast.Field(
-            type_name, str(name), sem[0] if sem else None, self.span(name), sem[1] if sem else None
+            type_name, str(name), sem[0] if sem else None, self.span(name), sem[1] if sem else None, size
         )
+
+    def array_dim(self, items):
+        return items[0]
+
+    def template_type(self, items):
+        kind, element, first, second = items
+        base = str(element)
+        if str(kind) not in ("matrix", "vector") or not base.isalpha():
+            raise EffectError(f"'{kind}<...>' is not a type; write vector<float, N> or matrix<float, R, C>",
+                              self.span(kind))
+        dims = [parse_number(str(t), self.span(t)) for t in (first, second) if t is not None]
+        if any(not d.is_int for d in dims) or len(dims) != (2 if str(kind) == "matrix" else 1):
+            raise EffectError(f"'{kind}<...>' takes whole-number sizes: vector<float, N>, matrix<float, R, C>",
+                              self.span(first))
+        spelled = base + "x".join(str(int(d.value)) for d in dims)
+        return (spelled, self.span(kind))
+
+    def register_binding(self, items):
+        _kw, first, second = items
+        profile, reg = (str(first), second) if second is not None else (None, first)
+        return ast.Binding("register", str(reg), self.span(reg), profile)
+
+    def packoffset_binding(self, items):
+        _kw, reg, comp = items
+        return ast.Binding("packoffset", str(reg) + (f".{comp}" if comp is not None else ""), self.span(reg))
+
+    @staticmethod
+    def _split_bindings(items) -> tuple[tuple | None, list[ast.Binding]]:
+        """The semantic (name, span) and the register/packoffset bindings among a declaration's items."""
+        sems = [i for i in items if isinstance(i, tuple)]
+        return (sems[-1] if sems else None), [i for i in items if isinstance(i, ast.Binding)]
 
     def storage(self, items):
         return str(items[0])
@@ -122,7 +153,8 @@ class _ToAst(Transformer):
         return (storage, type_name, type_span, name)
 
     def global_decl(self, items):
-        (storage, type_name, type_span, name), sem, annotations, init = items
+        (storage, type_name, type_span, name), size, *bindings, annotations, init = items
+        sem, others = self._split_bindings(bindings)
         return ast.GlobalDecl(
             storage,
             type_name,
@@ -132,6 +164,8 @@ class _ToAst(Transformer):
             init,
             self.span(name),
             type_span,
+            size,
+            others,
         )
 
     def function_def(self, items):
@@ -151,15 +185,18 @@ class _ToAst(Transformer):
         )
 
     def fparam(self, items):
-        *quals, (type_name, type_span), name, sem, default = items
+        at = next(i for i, item in enumerate(items) if isinstance(item, tuple))
+        quals, (type_name, _type_span), name, size = items[:at], items[at], items[at + 1], items[at + 2]
+        sem, _others = self._split_bindings(items[at + 3 : -1])
         return ast.FuncParam(
             quals,
             type_name,
             str(name),
             sem[0] if sem else None,
-            default,
+            items[-1],
             self.span(name),
             sem[1] if sem else None,
+            size,
         )
 
     def init_list(self, items):
@@ -236,7 +273,7 @@ class _ToAst(Transformer):
     def sv_null(self, items):
         return ast.SVNull(self.span(items[0]))
 
-    def sv_compile(self, items):
+    def compile_expr(self, items):
         kw, profile, entry, *args = items
         return ast.SVCompile(
             str(profile),
@@ -246,6 +283,20 @@ class _ToAst(Transformer):
             self.span(profile),
             self.span(entry),
         )
+
+    def sv_element(self, items):
+        name, index = items
+        return ast.SVElement(str(name), index, self.span(name))
+
+    def asm_block(self, items):
+        tok = items[0]
+        text = str(tok)
+        brace = text.index("{")
+        before = text[: brace + 1]
+        line = tok.line + before.count("\n")
+        col = (len(before) - before.rfind("\n")) if "\n" in before else tok.column + len(before)
+        return ast.AsmBlock(text[brace + 1 : -1], self.pre.span(tok.line, tok.column, 3),
+                            self.pre.span(line, col, 1))
 
     def sv_sampler(self, items):
         return ast.SVSampler(items[0], items[0].span)
@@ -276,8 +327,8 @@ class _ToAst(Transformer):
         return ast.DeclStmt(type_name, type_span, decls, type_span, const="const" in storage)
 
     def declarator(self, items):
-        name, sem, init = items
-        return ast.Declarator(str(name), init, self.span(name), sem[0] if sem else None)
+        name, size, sem, init = items
+        return ast.Declarator(str(name), init, self.span(name), sem[0] if sem else None, size)
 
     def assign_stmt(self, items):
         target, op, value = items
@@ -322,6 +373,39 @@ class _ToAst(Transformer):
 
     def discard_stmt(self, items):
         return ast.DiscardStmt(self.span(items[0]))
+
+    def while_stmt(self, items):
+        kw, cond, body = items
+        return ast.WhileStmt(cond, _as_stmt(body, self.span(kw)), self.span(kw))
+
+    def do_stmt(self, items):
+        kw, body, _while, cond = items
+        return ast.DoStmt(_as_stmt(body, self.span(kw)), cond, self.span(kw))
+
+    def break_stmt(self, items):
+        return ast.BreakStmt(self.span(items[0]))
+
+    def continue_stmt(self, items):
+        return ast.ContinueStmt(self.span(items[0]))
+
+    def switch_stmt(self, items):
+        kw, selector, *groups = items
+        return ast.SwitchStmt(selector, groups, self.span(kw))
+
+    def switch_group(self, items):
+        labels = [i for i in items if isinstance(i, tuple)]
+        stmts = [i for i in items if i is not None and not isinstance(i, tuple)]
+        return ast.SwitchGroup([value for value, _span in labels], stmts, labels[0][1])
+
+    def case_label(self, items):
+        kw, *value = items
+        return (value[0] if value else None, self.span(kw))
+
+    def attribute(self, items):
+        return None
+
+    def attributed(self, items):
+        return items[1]
 
     # ---- expressions
     def ternary(self, items):
@@ -474,13 +558,7 @@ def _syntax_error(exc: UnexpectedInput, pre: Preprocessed, prev: Token | None, o
 
 # HLSL keywords of constructs ffpipe does not lower; named so the error says so instead of a parse error.
 UNSUPPORTED_KEYWORDS = {
-    "while": "while loops are not supported (a for loop with constant bounds is unrolled)",
-    "do": "do-while loops are not supported (a for loop with constant bounds is unrolled)",
-    "switch": "switch statements are not supported (use if/else)",
-    "case": "switch statements are not supported (use if/else)",
-    "break": "break is not supported (loops are unrolled; use if)",
-    "continue": "continue is not supported (loops are unrolled; use if)",
-    "asm": "asm blocks are not supported (write the shader in HLSL)",
+    "asm": "an asm block is a shader: it stands only where a shader value does (VertexShader = asm { ... };)",
 }
 
 

@@ -12,7 +12,7 @@ from ...diagnostics import EffectError, Span
 from ...ir import nodes as ir
 from ...ir.nodes import INPUT, OUTPUT, Var, canonical_semantic
 from ...ir.rewrite import variables
-from ...ir.types import Type
+from ...ir.types import INT, Type
 from . import ast
 from .ast_queries import assigned_names
 from .calls import CallLowerer
@@ -30,10 +30,11 @@ class HlslLowerer(CallLowerer):
         """Fill the builder's program from entry function `fn` called with the compile arguments `args`."""
         b = self._builder(span)
         scope = Scope()
+        self._copy_out: list[ir.Stmt] = []
         writes = assigned_names(fn.body, self.env.functions)
         pending = list(args)
         for p in fn.params:
-            t = self.env.resolve_type(p.type_name, p.span)
+            t = self.sized(self.env.resolve_type(p.type_name, p.span), p.array_size, p.span)
             quals = set(p.qualifiers)
             direction = "out" if "out" in quals else "inout" if "inout" in quals else "in"
             uniform = "uniform" in quals or (
@@ -90,6 +91,8 @@ class HlslLowerer(CallLowerer):
         elif fn.semantic:
             raise EffectError(f"void entry '{fn.name}' cannot have a semantic", fn.semantic_span or fn.span)
         self._inline_body(fn, scope, result)
+        for stmt in self._copy_out:  # array outputs, element by element
+            b.emit(stmt)
 
     def _io(
         self, name: str, t: HType, kind: str, semantic: str | None, span: Span, entry: str, what: str | None = None
@@ -115,15 +118,37 @@ class HlslLowerer(CallLowerer):
                         fspan,
                     )
                 prefix = name if kind == INPUT else "out"
-                fields[fname] = self._io_var(b, f"{prefix}_{fname}", ft, kind, fsem, fspan)
+                if ft.is_array:
+                    fields[fname] = self._io_array(b, f"{prefix}_{fname}", ft, kind, fsem, fspan)
+                else:
+                    fields[fname] = self._io_var(b, f"{prefix}_{fname}", ft, kind, fsem, fspan)
             return StructVar(t, fields)
         if t.is_sampler:
             raise EffectError("a sampler parameter of an entry must be uniform", span)
+        if t.is_array:
+            raise EffectError("an array parameter of an entry must be a struct field (float2 uv[2] : TEXCOORD0)",
+                              span)
         if semantic is None:
             raise EffectError(f"{what or f'parameter {name!r} of entry {entry!r}'} has no semantic", span)
         return self._io_var(
             b, name if kind == INPUT or name != "out" else f"out_{semantic.lower()}", t, kind, semantic, span
         )
+
+    def _io_array(self, b: ProgramBuilder, name: str, t: Type, kind: str, semantic: str, span: Span) -> Var:
+        """`float2 uv[2] : TEXCOORD0`: one input or output per element, with consecutive semantic indices
+        (TEXCOORD0, TEXCOORD1), read or written through a local array."""
+        sem = canonical_semantic(semantic)
+        stem = sem.rstrip("0123456789")
+        first = int(sem[len(stem):])
+        local = b.var(name, t, ir.LOCAL, span)
+        for k in range(t.length or 0):
+            element = self._io_var(b, f"{name}{k}", t.element, kind, f"{stem}{first + k}", span)
+            index = ir.Const(INT, (float(k),))
+            if kind == INPUT:
+                b.emit(ir.Assign(local, ir.Ref(element), None, span, index))
+            else:
+                self._copy_out.append(ir.Assign(element, ir.ArrayIndex(local, index), None, span))
+        return local
 
     def _io_var(self, b: ProgramBuilder, name: str, t: Type, kind: str, semantic: str, span: Span) -> Var:
         sem = canonical_semantic(semantic)

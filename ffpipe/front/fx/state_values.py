@@ -42,7 +42,8 @@ class StateResolver:
     """Turns one parsed value into the Python value StateValue carries, for a known StateDef.
 
     `constant(expr)` evaluates a constructor or list item to floats; `parameters`, `textures` and `samplers`
-    say which names exist; `compile` and `sampler_block` build programs and inline sampler states.
+    say which names exist; `shader` resolves a VertexShader/PixelShader value (compile, asm, a shader object,
+    NULL) and `sampler_block` builds inline sampler states.
     """
 
     def __init__(
@@ -51,20 +52,22 @@ class StateResolver:
         parameters: Collection[str],
         textures: Collection[str],
         samplers: Collection[str],
-        compile: Callable[[str, ast.SVCompile], object],
+        shader: Callable[[str, ast.StateValueExpr], object],
         sampler_block: Callable[[ast.SamplerBlock], object],
     ):
         self.constant = constant
         self.parameters = parameters
         self.textures = textures
         self.samplers = samplers
-        self.compile = compile
+        self.shader = shader
         self.sampler_block = sampler_block
 
     def resolve(self, d: S.StateDef, sv: ast.StateValueExpr) -> object:
         kind = d.kind
+        if kind == S.SHADER:
+            return self.shader(d.name, sv)
         if isinstance(sv, ast.SVNull):
-            if kind in (S.TEXTURE, S.SAMPLER, S.SHADER):
+            if kind in (S.TEXTURE, S.SAMPLER):
                 return None
             raise EffectError(f"NULL is not a value for {d.name}; expected {self._expected(d)}", sv.span)
         if kind == S.TEXTURE:
@@ -73,10 +76,6 @@ class StateResolver:
             if isinstance(sv, ast.SVSampler):
                 return self.sampler_block(sv.block)
             return self._object(d, sv, self.samplers, "sampler")
-        if kind == S.SHADER:
-            if isinstance(sv, ast.SVCompile):
-                return self.compile(d.name, sv)
-            raise EffectError(f"{d.name} takes compile <profile> <function>(...) or NULL", sv.span)
         if isinstance(sv, ast.SVParam):
             return self._param(sv.name, sv.span)
         if isinstance(sv, ast.SVTerms):

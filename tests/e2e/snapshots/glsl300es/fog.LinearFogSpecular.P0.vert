@@ -29,8 +29,6 @@ uniform vec2 u_Tiling;  // Tiling
 uniform mat4 u_WorldView;  // WorldView
 uniform float u_FogEnd;  // FogEnd
 uniform float u_FogStart;  // FogStart
-uniform float u_MistBottom;  // MistBottom
-uniform float u_MistTop;  // MistTop
 
 // D3D9 pixel centres: clip-space offset per unit w (ffpipe.frame.half_pixel_offset)
 uniform vec2 u_half_pixel;
@@ -89,11 +87,6 @@ void main()
     l_depth = (u_WorldView * a_POSITION0).z - u_WorldView[3].z;
 #line 71
     l_f = clamp((u_FogEnd - l_depth) / (u_FogEnd - u_FogStart), 0.0, 1.0);
-#line 72
-    if (false) {
-#line 74
-        l_f = l_f * clamp((l_P.y - u_MistBottom) / (u_MistTop - u_MistBottom), 0.0, 1.0);
-    }
 #line 76
     l_o_Fog = l_f;
 #line 77

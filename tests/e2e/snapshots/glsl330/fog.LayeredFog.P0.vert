@@ -87,11 +87,8 @@ void main()
     l_depth = (u_WorldView * a_POSITION0).z - u_WorldView[3].z;
 #line 71
     l_f = clamp((u_FogEnd - l_depth) / (u_FogEnd - u_FogStart), 0.0, 1.0);
-#line 72
-    if (true) {
 #line 74
-        l_f = l_f * clamp((l_P.y - u_MistBottom) / (u_MistTop - u_MistBottom), 0.0, 1.0);
-    }
+    l_f = l_f * clamp((l_P.y - u_MistBottom) / (u_MistTop - u_MistBottom), 0.0, 1.0);
 #line 76
     l_o_Fog = l_f;
 #line 77

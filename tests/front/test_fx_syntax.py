@@ -1,0 +1,332 @@
+"""fx_2_0 syntax D3DX accepts: registers, arrays, shader variables and arrays, loops, switch.
+
+Values are checked by running the lowered programs in the NumPy evaluator; every expected number is worked
+by hand in the test.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from ffpipe.back.numpy import evaluate
+from ffpipe.ir import nodes as ir
+from ffpipe.ir.types import FLOAT4, INT, array, mat
+from ffpipe.ir.validate import validate_program
+
+from .conftest import error, parse
+
+ONE_VERTEX = {"POSITION0": np.array([[0.25, 0.5, 0.0, 1.0]], np.float32)}
+
+
+def effect_with(globals_: str, body: str, technique: str | None = None) -> str:
+    """A vertex shader `vs` returning POSITION and writing COLOR0 = `c`, after `globals_`."""
+    return (
+        f"{globals_}\n"
+        "float4 vs(float4 p : POSITION, out float4 c : COLOR0) : POSITION\n{\n"
+        f"    c = 0;\n{body}\n    return p;\n}}\n"
+        + (technique or "technique T { pass P { VertexShader = compile vs_2_0 vs(); } }\n")
+    )
+
+
+def uniforms_of(effect, program: ir.Program, sets: dict | None = None) -> dict:
+    out = {}
+    for u in program.uniforms:
+        value = (sets or {}).get(u.name, effect.parameters[u.name].value)
+        out[u.name] = np.asarray(value, np.float32).reshape(u.type.value_shape)
+    return out
+
+
+def color(text: str, sets: dict | None = None, inputs: dict | None = None, technique: int = 0) -> list[float]:
+    """COLOR0 of the first pass's vertex program for one vertex (or for each given input row)."""
+    effect = parse(text)
+    program = effect.techniques[technique].passes[0].vertex
+    validate_program(program)
+    result = evaluate(program, inputs or ONE_VERTEX, uniforms_of(effect, program, sets))
+    out = result.outputs["COLOR0"]
+    return out[0].tolist() if out.shape[0] == 1 else out.tolist()
+
+
+# ---------------------------------------------------------------- registers and qualifiers
+
+
+def test_register_and_packoffset_are_recorded():
+    effect = parse(effect_with(
+        "float4x4 WVP : WORLDVIEWPROJECTION : register(c0);\n"
+        "float4 Tint : register(vs, c4) = 1;\n"
+        "float Gain : packoffset(c5.y) = 2;\n"
+        "bool Flag : register(b1) = true;\n"
+        "sampler S : register(s2);\n",
+        "    c = Tint * Gain;"))
+    assert effect.parameters["WVP"].register == "c0" and effect.parameters["WVP"].semantic == "WORLDVIEWPROJECTION"
+    assert effect.parameters["Tint"].register == "c4"
+    assert effect.parameters["Gain"].packoffset == "c5.y" and effect.parameters["Gain"].register is None
+    assert effect.parameters["Flag"].register == "b1"
+    assert effect.samplers["S"].register == "s2"
+
+
+@pytest.mark.parametrize(("decl", "bad", "message"), [
+    ("float4 T : register(q3);", "q3", "'q3' is not a register"),
+    ("sampler S : register(c0);", "c0", "register 'c0' does not fit a sampler"),
+    ("float4 T : register(s1);", "s1", "register 's1' does not fit a constant (float4)"),
+    ("float T : packoffset(x1);", "x1", "'x1' is not a packing offset"),
+])
+def test_a_bad_register_is_located(decl, bad, message):
+    text = effect_with(decl, "")
+    rendered = error(text)
+    col = decl.index(bad) + 1
+    assert rendered.startswith(f"t.fx:1:{col}: error: ")
+    assert message in rendered.splitlines()[0], rendered
+
+
+def test_qualifiers_and_type_spellings():
+    text = effect_with(
+        "shared float4 A = {1, 2, 3, 4};\n"
+        "static const half B = 0.5;\n"
+        "row_major float4x4 M = {1,0,0,0, 0,2,0,0, 0,0,3,0, 0,0,0,1};\n"
+        "column_major matrix<float, 4, 3> N;\n"
+        "uniform vector<float, 3> V = {1, 1, 1};\n"
+        "uint U = 3;\n",
+        "    row_major float2x2 L = {1, 2, 3, 4};\n"
+        "    c = mul(A, M) * B + float4(V, U) + L[1].y;")
+    effect = parse(text)
+    assert effect.parameters["N"].type == mat(4, 3)
+    # mul(A, M) = (1*1, 2*2, 3*3, 4*1) = (1, 4, 9, 4); * 0.5 = (0.5, 2, 4.5, 2); + (1, 1, 1, 3) + L[1].y = 4
+    assert color(text) == [5.5, 7.0, 9.5, 9.0]
+
+
+# ---------------------------------------------------------------- arrays
+
+
+def test_uniform_array_indexed_by_constants_loop_counters_and_run_time_values():
+    text = effect_with(
+        "float4 C[3] : register(c10) = { {1, 0, 0, 0}, float4(0, 10, 0, 0), {0, 0, 100, 0} };\n"
+        "int Which = 1;\n",
+        "    for (int i = 0; i < 3; i++) c += C[i] * (i + 1);\n"
+        "    c.w = C[Which].y + C[p.x * 8].z;")
+    effect = parse(text)
+    assert effect.parameters["C"].type == array(FLOAT4, 3) and effect.parameters["C"].register == "c10"
+    assert effect.parameters["C"].value == (1, 0, 0, 0, 0, 10, 0, 0, 0, 0, 100, 0)
+    # sum of C[i] * (i + 1) = (1, 20, 300, 0); w = C[1].y + C[int(0.25 * 8) = 2].z = 10 + 100
+    assert color(text) == [1.0, 20.0, 300.0, 110.0]
+    # --set style values: Which = 7 reads the last element (the index is clamped), C[2].y = 5
+    values = {"Which": 7, "C": np.arange(12, dtype=np.float32)}
+    assert color(text, values)[3] == 9.0 + 10.0  # C[2].y + C[2].z = 9 + 10
+
+
+def test_a_constant_index_out_of_range_is_an_error_at_the_index():
+    text = effect_with("float4 C[3];", "    c = C[3];")
+    assert "t.fx:5:11: error: index 3 is out of range for float4[3] (0..2)" in error(text)
+
+
+def test_static_const_arrays_fold_or_become_a_local_table():
+    text = effect_with(
+        "static const float W[4] = { 0.5, 0.25, 0.125, 0.0625 };\n",
+        "    c.x = W[1] + W[3];\n"      # folded: 0.25 + 0.0625
+        "    c.y = W[p.y * 4];")        # run time: W[int(0.5 * 4) = 2]
+    program = parse(text).techniques[0].passes[0].vertex
+    assert any(v.type == array(program.locals[0].type.element, 4) for v in program.locals if v.type.is_array)
+    assert color(text)[:2] == [0.3125, 0.125]
+
+
+def test_local_arrays_take_initializer_lists_and_run_time_writes():
+    text = effect_with(
+        "",
+        "    float2 t[3] = { 1, 2, {3, 4}, float2(5, 6) };\n"
+        "    int k = p.x * 8;\n"                # int(0.25 * 8) = 2
+        "    t[k].y = 40;\n"                    # t[2] = (5, 40)
+        "    t[0] += t[1];\n"                   # t[0] = (1 + 3, 2 + 4)
+        "    float2 u[3] = t;\n"                # a copy
+        "    c = float4(u[0], u[2]);")
+    assert color(text) == [4.0, 6.0, 5.0, 40.0]
+
+
+def test_array_fields_of_an_entry_struct_take_consecutive_semantics():
+    text = (
+        "struct VOUT { float4 pos : POSITION; float2 uv[2] : TEXCOORD3; };\n"
+        "VOUT vs(float4 p : POSITION) { VOUT o; o.pos = p; o.uv[0] = p.xy; o.uv[1] = p.yx * 2; return o; }\n"
+        "struct PIN { float2 uv[2] : TEXCOORD3; };\n"
+        "float4 ps(PIN i) : COLOR { return float4(i.uv[0] + i.uv[1], 0, 1); }\n"
+        "technique T { pass P { VertexShader = compile vs_2_0 vs(); PixelShader = compile ps_2_0 ps(); } }\n")
+    pass_ = parse(text).techniques[0].passes[0]
+    out = evaluate(pass_.vertex, ONE_VERTEX, {}).outputs
+    assert out["TEXCOORD3"].tolist() == [[0.25, 0.5]] and out["TEXCOORD4"].tolist() == [[1.0, 0.5]]
+    assert sorted(v.semantic for v in pass_.fragment.inputs) == ["TEXCOORD3", "TEXCOORD4"]
+    frag = evaluate(pass_.fragment, {"TEXCOORD3": out["TEXCOORD3"], "TEXCOORD4": out["TEXCOORD4"]}, {})
+    assert frag.outputs["COLOR0"].tolist() == [[1.25, 1.0, 0.0, 1.0]]
+
+
+@pytest.mark.parametrize(("decl", "message"), [
+    ("sampler S[2];", "arrays of samplers are not supported"),
+    ("float4 C[0];", "an array size must be a constant whole number of at least 1"),
+    ("struct A { float x; }; float q(A a[2]) { return 0; }", "arrays of A are not supported"),
+])
+def test_arrays_that_are_refused_say_so(decl, message):
+    call = "    A a[2]; c.x = q(a);" if "struct" in decl else ""
+    assert message in error(effect_with(decl, call)).splitlines()[0]
+
+
+# ---------------------------------------------------------------- shader variables
+
+
+SHADERS = (
+    "float4 one(float4 p : POSITION, out float4 c : COLOR0, uniform float k, uniform bool b) : POSITION\n"
+    "{ c = float4(k, b ? 1 : 0, 0, 1); return p; }\n"
+    "int CurNumBones = 1;\n"
+    "VertexShader vsArray[3] = { compile vs_1_1 one(0.25, false), compile vs_2_0 one(0.5, true),\n"
+    "                            compile vs_2_0 one(0.75, true) };\n"
+    "VertexShader single = compile vs_1_1 one(1, true);\n"
+    "PixelShader none_needed = compile ps_2_0 pink();\n"
+)
+
+
+@pytest.mark.parametrize(("state", "expected"), [
+    ("VertexShader = (vsArray[CurNumBones]);", [0.5, 1.0, 0.0, 1.0]),   # the initializer, 1
+    ("VertexShader = <vsArray[2]>;", [0.75, 1.0, 0.0, 1.0]),
+    ("VertexShader = vsArray[1 - 1];", [0.25, 0.0, 0.0, 1.0]),
+    ("VertexShader = <single>;", [1.0, 1.0, 0.0, 1.0]),
+    ("VertexShader = (single);", [1.0, 1.0, 0.0, 1.0]),
+    ("VertexShader = compile vs_1_1 one(1, true);", [1.0, 1.0, 0.0, 1.0]),
+])
+def test_shader_variables_arrays_and_compile_arguments(state, expected):
+    text = SHADERS.replace("PixelShader none_needed = compile ps_2_0 pink();\n", "") + \
+        f"technique T {{ pass P {{ {state} PixelShader = 0; }} }}\n"
+    effect = parse(text)
+    pass_ = effect.techniques[0].passes[0]
+    assert pass_.fragment is None and pass_.state("PixelShader").value is None  # 0 is NULL
+    assert evaluate(pass_.vertex, ONE_VERTEX, {}).outputs["COLOR0"].tolist() == [expected]
+
+
+def test_a_shader_used_twice_is_compiled_once_and_unused_ones_never():
+    # `pink` does not exist: the pixel shader variable is never used, so it is never compiled.
+    text = SHADERS + "technique A { pass P { VertexShader = <single>; } pass Q { VertexShader = <single>; } }\n"
+    a, b = parse(text).techniques[0].passes
+    assert a.vertex is b.vertex
+
+
+@pytest.mark.parametrize(("state", "at", "message"), [
+    ("VertexShader = (vsArray[3]);", "3", "index 3 is out of range for shader array 'vsArray' (0..2)"),
+    ("VertexShader = (vsArray);", "vsArray", "'vsArray' is an array of 3 shaders; pick one"),
+    ("PixelShader = <single>;", "single", "'single' is a VertexShader; PixelShader needs a PixelShader"),
+    ("VertexShader = <singel>;", "singel", "unknown shader 'singel' (did you mean 'single'?)"),
+    ("VertexShader = 1;", "1", "VertexShader takes compile <profile> <function>(...), asm { ... }"),
+    ("PixelShader = asm { ps_1_1 tex t0 mov r0, t0 };", "asm", "shaders in D3D9 assembly are not supported"),
+])
+def test_bad_shader_values_are_located(state, at, message):
+    text = SHADERS + f"technique T {{ pass P {{ {state} }} }}\n"
+    rendered = error(text)
+    line = text.count("\n", 0, text.index("technique T")) + 1
+    col = text.splitlines()[line - 1].index(at) + 1
+    head = rendered.splitlines()[0]
+    assert head.startswith(f"t.fx:{line}:{col}: error: ") and message in head, rendered
+
+
+def test_asm_blocks_are_captured_with_their_text_and_position():
+    from ffpipe.diagnostics import Source
+    from ffpipe.front.fx import ast
+    from ffpipe.front.fx.parser import parse_source
+
+    text = "PixelShader ps = asm\n{\n    ps_1_1\n    tex t0\n};\ntechnique T { pass P { PixelShader = <ps>; } }\n"
+    tree = parse_source(Source("t.fx", text))
+    decl = tree.items[0]
+    assert isinstance(decl.init, ast.AsmBlock)
+    assert decl.init.text == "\n    ps_1_1\n    tex t0\n"
+    assert (decl.init.span.line, decl.init.span.col) == (1, 18)
+    assert (decl.init.body_span.line, decl.init.body_span.col) == (2, 2)
+
+
+# ---------------------------------------------------------------- loops and switch
+
+
+def test_while_do_while_break_and_continue_unroll_to_known_values():
+    text = effect_with("", (
+        "    float acc = 0;\n"
+        "    int i = 0;\n"
+        "    [loop] while (i < 4) { acc += i; i++; }\n"                    # 0 + 1 + 2 + 3 = 6
+        "    int j = 0;\n"
+        "    do { acc += 10; j += 2; } while (j < 5);\n"                  # j = 2, 4, 6: three times, 36
+        "    [unroll(10)] for (int k = 0; k < 10; k++) {\n"
+        "        if (k == 3) break;\n"
+        "        if (k == 1) continue;\n"
+        "        acc += 100;\n"                                            # k = 0 and 2: 236
+        "    }\n"
+        "    c.x = acc;"))
+    assert color(text)[0] == 236.0
+
+
+def test_a_run_time_break_guards_the_rest_of_the_loop():
+    text = effect_with("", (
+        "    for (int k = 0; k < 4; k++) {\n"
+        "        if (p.x > k * 0.25) continue;\n"     # skipped while x > 0.25 k
+        "        c.x += 1;\n"
+        "        if (p.y < k) break;\n"
+        "        c.y += 1;\n"
+        "    }"))
+    rows = {"POSITION0": np.array([[0.3, 5.0, 0, 1], [0.6, 1.5, 0, 1], [0.0, -1.0, 0, 1]], np.float32)}
+    got = color(text, inputs=rows)
+    # x = 0.3: k = 0, 1 continue (0.3 > 0, 0.3 > 0.25); k = 2, 3 count x; y = 5 never breaks: x = 2, y = 2
+    # x = 0.6: k = 0..2 continue (0.6 > 0.5); k = 3 counts x, then 1.5 < 3 breaks: x = 1, y = 0
+    # x = 0.0: k = 0 counts x (0 > 0 is false), -1 < 0 breaks: x = 1, y = 0
+    assert [row[:2] for row in got] == [[2.0, 2.0], [1.0, 0.0], [1.0, 0.0]]
+
+
+@pytest.mark.parametrize(("mode", "expected"), [(1, 1.0), (2, 5.0), (3, 3.0), (7, 9.0), (-1, 9.0)])
+def test_switch_with_fallthrough_and_default(mode, expected):
+    text = effect_with("int Mode = 2;", (
+        "    float s = 0;\n"
+        "    switch (Mode) {\n"
+        "    case 1: s = 1; break;\n"
+        "    case 2: s = 2;\n"                 # falls through into case 3: 2 + 3 = 5
+        "    case 3: s += 3; break;\n"
+        "    default: s = 9;\n"
+        "    }\n"
+        "    c.x = s;"))
+    assert color(text, {"Mode": mode})[0] == expected
+
+
+def test_a_constant_switch_lowers_only_the_case_taken():
+    text = effect_with("", (
+        "    switch (2) { case 1: c.x = 1; break; case 2: case 4: c.x = 2; break; default: c.x = 3; }"))
+    program = parse(text).techniques[0].passes[0].vertex
+    assert not any(isinstance(s, ir.If) for s in program.body)
+    assert color(text)[0] == 2.0
+
+
+@pytest.mark.parametrize(("body", "at", "message"), [
+    ("    int i = 0;\n    while (i < p.x) i++;", "< p.x",
+     "the condition of a while loop must be known when the shader is compiled"),
+    ("    float i = 0;\n    do { if (p.x > 0) i += 1; } while (i < 3);", "< 3",
+     "the condition of a do-while loop must be known"),
+    ("    break;", "break", "'break' outside a loop or switch"),
+    ("    switch (1) { case 1: continue; }", "continue", "'continue' outside a loop"),
+    ("    int i = 0;\n    while (i < 1000) i++;", "while", "the loop runs more than 256 times"),
+    ("    switch (p.x) { case 0.5: c = 1; }", "0.5", "a case label must be a constant whole number"),
+    ("    switch (1) { case 1: case 1 : c = 1; }", "1 : c", "case 1 appears twice in the switch"),
+])
+def test_loops_and_switches_that_cannot_be_unrolled_are_located(body, at, message):
+    text = effect_with("", body)
+    lines = text.splitlines()
+    line = next(n for n, t in enumerate(lines, 1) if at in t and n > 3)
+    col = lines[line - 1].index(at) + 1
+    head = error(text).splitlines()[0]
+    assert head.startswith(f"t.fx:{line}:{col}: error: ") and message in head, head
+
+
+def test_int_array_index_type():
+    # An index of any scalar type is converted to int, as HLSL converts it (truncation toward zero).
+    program = parse(effect_with("float4 C[2];", "    c = C[true] + C[1.9];")).techniques[0].passes[0].vertex
+    sums = [s.value for s in program.body if isinstance(s, ir.Assign) and isinstance(s.value, ir.Binary)]
+    indices = [e.index for e in (sums[0].left, sums[0].right)]
+    assert [(i.type, i.value) for i in indices] == [(INT, (1.0,)), (INT, (1.0,))]
+
+
+def test_arrays_pass_to_functions_shared_or_copied():
+    text = effect_with(
+        "float4 C[2] = { {1, 2, 3, 4}, {5, 6, 7, 8} };\n"
+        "float4 pick(float4 a[2], int i) { return a[i]; }\n"
+        "float4 bump(float4 a[2]) { a[0] += 10; return a[0]; }\n"
+        "void fill(out float2 t[2]) { t[0] = 1; t[1] = 2; }\n",
+        "    float2 t[2];\n    fill(t);\n"
+        "    c = pick(C, 1) + bump(C) + float4(t[0], t[1]);")
+    # C[1] + (C[0] + 10) + (1, 1, 2, 2) = (5 + 11 + 1, 6 + 12 + 1, 7 + 13 + 2, 8 + 14 + 2)
+    assert color(text) == [17.0, 19.0, 22.0, 24.0]
