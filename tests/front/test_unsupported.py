@@ -33,8 +33,10 @@ def test_refused_construct_is_named_at_its_location_with_exit_code_2(body, at, m
     err = capsys.readouterr().err
     lines = text.splitlines()
     line, match = next((n, m) for n, t in enumerate(lines, 1) if n > 3 and (m := re.search(re.escape(at), t)))
-    head, source, caret = err.splitlines()[:3]
     assert code == 2 and "Traceback" not in err
-    assert head.startswith(f"{path}:{line}:{match.start() + 1}: error: ") and message in head, err
-    assert source.strip() == lines[line - 1].strip()
-    assert caret.strip().startswith("^")
+    # The located message (a technique it makes invalid is reported with it), then the line and a caret.
+    out = err.splitlines()
+    at_line = next(i for i, t in enumerate(out) if f"{path}:{line}:{match.start() + 1}: error: " in t)
+    assert message in out[at_line], err
+    assert out[at_line + 1].strip() == lines[line - 1].strip()
+    assert out[at_line + 2].strip().startswith("^")
