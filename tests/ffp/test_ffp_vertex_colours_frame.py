@@ -47,7 +47,7 @@ technique T { pass P {
     ColorOp[0] = SelectArg1; ColorArg1[0] = Specular;
     AlphaOp[0] = SelectArg1; AlphaArg1[0] = Specular;
 } }
-technique U { pass P { TexCoordIndex[0] = 1; Texture[0] = <Tex>; } }
+technique U { pass P { TexCoordIndex[0] = 1; Texture[0] = <Tex>; ColorOp[0] = SelectArg1; ColorArg1[0] = Texture; } }
 texture Tex < string function = "Gen"; int width = 4; int height = 4; >;
 float4 Gen(float2 uv : POSITION, float2 ts : PSIZE) : COLOR { return float4(uv, 0, 1); }
 """
