@@ -11,12 +11,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..frame import LINES, POINTS, TRIANGLES, Geometry
+from ..diagnostics import UsageError
+from ..frame import LINES, PRIMITIVE_VERTICES, TRIANGLES, Geometry
 from ..ir.module import RenderState
 from .clip import clip_triangles, to_gl_depth
-from .coverage import Quads, rasterize, rasterize_polygons
+from .coverage import Quads, rasterize, rasterize_at, rasterize_polygons
 from .interpolate import Planes, planes
-from .lines import clip_lines, line_planes, setup_lines
+from .lines import clip_lines, line_candidates, line_planes, setup_lines
 from .points import PointSetup, point_planes, point_sizes, setup_points
 from .setup import setup_triangles
 
@@ -41,7 +42,12 @@ def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarra
     clipping made new vertices); `sizes` (V,) point sizes in pixels (`points.point_sizes`; None: the render
     state's PointSize for every point)."""
     width, height = size
+    per = PRIMITIVE_VERTICES.get(geometry.primitive)
     indices = np.asarray(geometry.indices, dtype=np.int64)
+    if per is None:
+        raise UsageError(f"unknown primitive kind '{geometry.primitive}' (one of {', '.join(PRIMITIVE_VERTICES)})")
+    if indices.ndim != 2 or indices.shape[1] != per:
+        raise UsageError(f"geometry indices of {geometry.primitive} must be (N, {per}), not {indices.shape}")
     gl = to_gl_depth(positions)
     if geometry.primitive == TRIANGLES:
         clipped = clip_triangles(gl, varyings, indices)
@@ -53,11 +59,10 @@ def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarra
         cut = clip_lines(gl, varyings, indices)
         lines = setup_lines(cut.positions, cut.lines, cut.prims, width, height, cut.first_new)
         tables = line_planes(lines, cut.varyings, indices[lines.prims, 0], flat)
-        return Rasterized(tables, rasterize_polygons(lines.fixed, width, height), lines.prims)
-    if geometry.primitive == POINTS:
-        if sizes is None:
-            sizes = point_sizes(None, render, positions.shape[0])
-        points = setup_points(gl, indices, sizes, width, height)
-        return Rasterized(point_planes(points, varyings), rasterize_polygons(points.fixed, width, height),
-                          points.prims, points if render.point_sprite else None)
-    raise ValueError(f"unknown primitive kind {geometry.primitive!r}")
+        quads = rasterize_at(lines.fixed, *line_candidates(lines, width, height), width, height)
+        return Rasterized(tables, quads, lines.prims)
+    if sizes is None:
+        sizes = point_sizes(None, render, positions.shape[0])
+    points = setup_points(gl, indices, sizes, width, height)
+    return Rasterized(point_planes(points, varyings), rasterize_polygons(points.fixed, width, height),
+                      points.prims, points if render.point_sprite else None)

@@ -176,6 +176,31 @@ def _cols(a: np.ndarray, dx: int, minor: bool) -> np.ndarray:
     return a[None, dx::2, :] if minor else a[:, None, dx::2]
 
 
+def rasterize_at(fixed: np.ndarray, prim: np.ndarray, px: np.ndarray, py: np.ndarray, width: int,
+                 height: int) -> Quads:
+    """The touched quads of convex polygons `fixed` (T, n, 2) (counter-clockwise, as for
+    `rasterize_polygons`), testing only the candidate pixels (px, py) of polygon `prim` (each pixel once per
+    polygon): for thin polygons, such as lines, whose bounding boxes are mostly empty."""
+    on = (px >= 0) & (px < width) & (py >= 0) & (py < height)
+    prim, px, py = prim[on], px[on], py[on]
+    xa, ya, xd, yd, bias = _edges(fixed)
+    # e = xd (Y - ya) - yd (X - xa) + bias, split into a per-polygon constant and the steps per pixel.
+    e0, ex, ey = (np.take(a, prim, axis=0) for a in (yd * xa - xd * ya + bias, -yd * SUBPIXEL, xd * SUBPIXEL))
+    e = e0 + ex * px[:, None] + ey * py[:, None]
+    inside = np.flatnonzero((e >= 0).all(axis=1))
+    if inside.size == 0:
+        return _empty()
+    prim, px, py = prim[inside], px[inside], py[inside]
+    qw, qh = width // 2 + 1, height // 2 + 1
+    key = (prim * qh + (py >> 1)) * qw + (px >> 1)
+    keys, quad = np.unique(key, return_inverse=True)  # ascending: primitive order, then rows, then columns
+    mask = np.zeros((keys.size, 4), dtype=bool)
+    mask[quad, (px & 1) + 2 * (py & 1)] = True
+    rest, qx = np.divmod(keys, qw)
+    tri, qy = np.divmod(rest, qh)
+    return Quads(tri, 2 * qx, 2 * qy, mask)
+
+
 def _empty() -> Quads:
     z = np.zeros(0, dtype=np.int64)
     return Quads(z, z, z, np.zeros((0, 4), dtype=bool))

@@ -52,7 +52,8 @@ def clip_lines(positions: np.ndarray, varyings: np.ndarray, lines: np.ndarray) -
     `t = d / (d - d')`; an end moves to `p + t (q - p)` (every varying too) with the largest t asked of it.
     Lines with non-finite distances on a plane they cross are dropped, as Mesa does."""
     positions = np.ascontiguousarray(positions, dtype=F32)
-    varyings = np.ascontiguousarray(varyings, dtype=F32).reshape(positions.shape[0], -1)
+    varyings = np.ascontiguousarray(varyings, dtype=F32)
+    varyings = varyings.reshape(positions.shape[0], varyings.shape[-1] if varyings.ndim == 2 else -1)
     lines = np.asarray(lines, dtype=np.int64).reshape(-1, 2)
     codes = outcodes(positions)[lines]
     either, both = codes[:, 0] | codes[:, 1], codes[:, 0] & codes[:, 1]
@@ -203,6 +204,35 @@ def _major_quad(a1: np.ndarray, b1: np.ndarray, a2: np.ndarray, b2: np.ndarray, 
     fa, fb, sa, sb = (np.where(turned, v2, v1) for v1, v2 in ((sa1, sa2), (sb1, sb2), (sa2, sa1), (sb2, sb1)))
     return (np.stack([fa, sa, sa, fa], axis=1),
             np.stack([fb - _HALF_WIDTH, sb - _HALF_WIDTH, sb + _HALF_WIDTH, fb + _HALF_WIDTH], axis=1))
+
+
+def line_candidates(setup: LineSetup, width: int, height: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(line, px, py) of every pixel a line could cover: along the major axis every pixel column (row) its
+    parallelogram spans on the screen, across it the three pixels around the centre line. The
+    parallelogram reaches 1/2 pixel either side of the centre line, so these hold every covered pixel."""
+    f = setup.fixed.astype(np.float64)  # corners 0 and 3 lie at one end, 1 and 2 at the other
+    c1 = (f[:, 0] + f[:, 3]) / 2  # the snapped centre of each end (the two corners are 256 apart)
+    c2 = (f[:, 1] + f[:, 2]) / 2
+    major = np.where(setup.x_major, 0, 1)
+    rows = np.arange(c1.shape[0])
+    a1, a2 = c1[rows, major], c2[rows, major]
+    b1, b2 = c1[rows, 1 - major], c2[rows, 1 - major]
+    limit = np.where(setup.x_major, width, height) - 1
+    lo = np.maximum(np.ceil(np.minimum(a1, a2) / SUBPIXEL), 0).astype(np.int64)
+    hi = np.minimum(np.floor(np.maximum(a1, a2) / SUBPIXEL), limit).astype(np.int64)
+    count = np.maximum(hi - lo + 1, 0)
+    line = np.repeat(rows, count)
+    step = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    a = lo[line] + step
+    span = np.where(a2 == a1, 1.0, a2 - a1)
+    with np.errstate(invalid="ignore"):
+        centre = b1[line] + (b2 - b1)[line] * ((SUBPIXEL * a - a1[line]) / span[line])
+    base = np.floor(centre / SUBPIXEL).astype(np.int64)
+    line = np.repeat(line, 3)
+    a = np.repeat(a, 3)
+    b = (base[:, None] + np.arange(-1, 2)).reshape(-1)
+    xm = setup.x_major[line]
+    return line, np.where(xm, a, b), np.where(xm, b, a)
 
 
 def line_planes(setup: LineSetup, varyings: np.ndarray, provoking: np.ndarray | None = None,
