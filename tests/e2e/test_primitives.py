@@ -32,10 +32,11 @@ def renderer(name: str):
     return api.backend(name)
 
 
-def clip(xy_d3d, z: float = 0.5) -> np.ndarray:
+def clip(xy_d3d, z: float = 0.5, size: tuple[int, int] = (W, H)) -> np.ndarray:
     """D3D9 window positions (x right, y down, pixel centres on integers) as clip positions with w = 1."""
     xy = np.asarray(xy_d3d, dtype=np.float64).reshape(-1, 2)
-    return np.column_stack([2 * xy[:, 0] / W - 1, 1 - 2 * xy[:, 1] / H, np.full(len(xy), z),
+    width, height = size
+    return np.column_stack([2 * xy[:, 0] / width - 1, 1 - 2 * xy[:, 1] / height, np.full(len(xy), z),
                             np.ones(len(xy))]).astype(np.float32)
 
 
@@ -115,6 +116,20 @@ def test_point_sizes_come_from_psize_and_are_clamped(backend):
     attrs = {"COLOR0": np.ones((2, 4)), "PSIZE0": np.array([[10.0], [0.25]])}
     image = draw(backend, "points", clip([(6, 6), (20, 14)]), attrs, render)
     assert np.array_equal(covered(image), box(4, 7, 4, 7) | box(19, 20, 13, 14))
+
+
+@BACKENDS
+def test_sizes_below_one_draw_one_pixel_and_llvmpipes_largest_point_is_255(backend):
+    # Measured on llvmpipe: a size of 0.25, 0 or -3 still covers the point's own pixel; sizes past 255 draw
+    # 255 pixels (x in [5 - 127.5, 5 + 127.5) covers 0..132 of a 140-pixel-wide screen).
+    render = RenderState(z_enable=False, point_size_min=-10, point_size_max=1000)
+    attrs = {"COLOR0": np.ones((3, 4)), "PSIZE0": np.array([[0.25], [0.0], [-3.0]])}
+    image = draw(backend, "points", clip([(2, 2), (6, 2), (10, 2)]), attrs, render)
+    assert np.array_equal(covered(image), box(2, 2, 2, 2) | box(6, 6, 2, 2) | box(10, 10, 2, 2))
+    wide = draw(backend, "points", clip([(5, 5)], size=(140, 12)), {"COLOR0": np.ones((1, 4)),
+                                                                      "PSIZE0": np.array([[300.0]])},
+                render, size=(140, 12))
+    assert covered(wide).all(axis=0).tolist() == [True] * 133 + [False] * 7
 
 
 @BACKENDS
