@@ -409,7 +409,8 @@ _IGNORED = [
                      note="ffpipe draws triangles"),
     *_ignored_family([f"{stage}ShaderConstant{suffix}" for stage in ("Vertex", "Pixel")
                       for suffix in ("", "F", "I", "B", "1", "2", "3", "4")],
-                     note="shader constants are set by parameter"),
+                     note="only assembly shaders (asm { ... }) read them, and then they are emulated; HLSL "
+                          "shaders take their constants by parameter"),
 ]
 IGNORED_STATES: dict[str, IgnoredState] = {d.name.lower(): d for d in _IGNORED}
 assert all(name in STATES for name in IGNORED_STATES), set(IGNORED_STATES) - set(STATES)

@@ -37,7 +37,7 @@ def error(text: str, stage: str = FRAGMENT, states: dict | None = None) -> str:
     raise AssertionError("no error")
 
 
-def _pass(states: dict | None) -> Pass:
+def make_pass(states: dict | None) -> Pass:
     pass_ = Pass("P")
     for key, value in (states or {}).items():
         name, _, rest = key.partition("[")
@@ -54,7 +54,7 @@ def lower(text: str, stage: str = FRAGMENT, states: dict | None = None, params: 
     for name, (type_, value) in (params or {}).items():
         effect.parameters[name] = Parameter(name, type_, value=tuple(float(v) for v in value))
     constants: dict = {}
-    program = shader.program_for(PassStates(effect, _pass(states), diagnostics or Diagnostics()), constants)
+    program = shader.program_for(PassStates(effect, make_pass(states), diagnostics or Diagnostics()), constants)
     validate_program(program)
     return program, constants, effect
 
@@ -86,7 +86,7 @@ def run(text: str, stage: str = FRAGMENT, inputs: dict | None = None, states: di
         value = constants[var.name]
         if isinstance(value, ParamRef):
             param = effect.parameters[value.name]
-            value = np.asarray(param.value, dtype=np.float32).reshape(param.type.shape)
+            value = np.asarray(param.value, dtype=np.float32).reshape(param.type.value_shape)
         uniforms[var.name] = np.asarray(value, dtype=np.float32)
     fns = {STAGE_SAMPLER.format(n): fn for n, fn in (samplers or {}).items()}
     result = evaluate(program, {k: np.asarray(v, dtype=np.float32) for k, v in (inputs or {}).items()},

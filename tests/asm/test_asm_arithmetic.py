@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from asm_kit import ps, vs
+from asm_kit import ps, run, vs
 
 
 def close(got, want) -> None:
@@ -206,3 +206,25 @@ def test_dp3_and_dp4_replicate_their_result():
     body = "def c0, 0.5, 0.5, 0.5, 1\ndef c1, 0.5, 0.25, 0.25, 0.5\ndp3 r0, c0, c1"
     close(ps(body), (0.5,) * 4)  # 0.25 + 0.125 + 0.125
     close(ps(body.replace("dp3", "dp4"), "ps_1_2"), (1,) * 4)  # 0.5 + 0.5
+
+
+def test_vertex_outputs_by_register():
+    # oPos, oD0/oD1, oT0..7, oFog and oPts are POSITION0, COLOR0/1, TEXCOORDn, FOG0 and PSIZE0; a register's
+    # unwritten components read (0, 0, 0, 1)
+    text = ("vs_1_1\ndcl_position v0\ndef c0, 0.25, 0.5, 0.75, 2\nmov oPos, v0\nmov oD1.xy, c0\n"
+            "mov oT7.z, c0\nmov oFog, c0.y\nmov oPts, c0.w\n")
+    out = run(text, "vertex", inputs={"POSITION0": (1, 2, 3, 1)}).outputs
+    assert out["POSITION0"][0].tolist() == [1, 2, 3, 1]
+    assert out["COLOR1"][0].tolist() == [0.25, 0.5, 0, 1]
+    assert out["TEXCOORD7"][0].tolist() == [0, 0, 0.75, 1]
+    assert out["FOG0"].tolist() == [0.5]
+    assert out["PSIZE0"].tolist() == [2]
+
+
+def test_vs_3_0_outputs_take_their_declared_semantics():
+    text = ("vs_3_0\ndcl_position v0\ndcl_position o0\ndcl_texcoord3 o5.xy\ndcl_color1 o2\n"
+            "def c0, 0.25, 0.5, 0.75, 1\nmov o0, v0\nmov o5.xy, c0\nmov o2, c0.wzyx\n")
+    out = run(text, "vertex", inputs={"POSITION0": (1, 2, 3, 1)}).outputs
+    assert sorted(out) == ["COLOR1", "POSITION0", "TEXCOORD3"]
+    assert out["TEXCOORD3"][0].tolist() == [0.25, 0.5, 0, 1]
+    assert out["COLOR1"][0].tolist() == [1, 0.75, 0.5, 0.25]

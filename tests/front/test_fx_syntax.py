@@ -210,7 +210,7 @@ def test_a_shader_used_twice_is_compiled_once_and_unused_ones_never():
     ("PixelShader = <single>;", "single", "'single' is a VertexShader; PixelShader needs a PixelShader"),
     ("VertexShader = <singel>;", "singel", "unknown shader 'singel' (did you mean 'single'?)"),
     ("VertexShader = 1;", "1", "VertexShader takes compile <profile> <function>(...), asm { ... }"),
-    ("PixelShader = asm { ps_1_1 tex t0 mov r0, t0 };", "asm", "shaders in D3D9 assembly are not supported"),
+    ("PixelShader = asm { ps_1_1 tex t4 mov r0, t0 };", "t4", "'t4' is not valid in ps_1_1, which has t0..t3"),
 ])
 def test_bad_shader_values_are_located(state, at, message):
     text = SHADERS + f"technique T {{ pass P {{ {state} }} }}\n"

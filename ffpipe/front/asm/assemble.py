@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from ...diagnostics import EffectError, Span, suggest
 from ...ir.nodes import FRAGMENT, VERTEX
 from .instructions import (
+    ARITH,
     COMPARISONS,
     DECL,
     DEF,
@@ -33,7 +34,7 @@ from .registers import (
     spelled,
     usage_semantic,
 )
-from .syntax import Instruction, Locate, Operand, Register, parse_assembly
+from .syntax import Instruction, Locate, Operand, Register, is_register, parse_assembly
 
 COMPONENTS = {"x": 0, "y": 1, "z": 2, "w": 3, "r": 0, "g": 1, "b": 2, "a": 3}
 # ps_1_1 .. ps_1_3 write all four components, the colour or the alpha.
@@ -119,6 +120,9 @@ class _Checker:
     def op(self, ins: Instruction) -> OpDef:
         op = INSTRUCTIONS.get(ins.opcode)
         if op is None:
+            if is_register(ins.text):
+                raise self.fail(f"'{ins.text}' is a register, not an instruction (is a ',' missing before it?)",
+                                ins.span)
             raise self.fail(f"unknown instruction '{ins.text}'" + suggest(ins.opcode, INSTRUCTIONS), ins.span)
         if self.family not in op.families:
             have = sorted(p.name for p in PROFILES.values() if p.family in op.families)
@@ -151,8 +155,8 @@ class _Checker:
                 continue
             if m in SHIFTS and self.profile.pixel1:
                 continue
-            what = "instruction modifier" if m in SHIFTS else "modifier"
-            raise self.fail(f"'_{m}' is not an {what} of {self.profile.name} ('{ins.text}')", ins.span)
+            what = "an instruction modifier" if m in SHIFTS else "a modifier"
+            raise self.fail(f"'_{m}' is not {what} of {self.profile.name} ('{ins.text}')", ins.span)
 
     # ---- registers
 
@@ -285,6 +289,8 @@ def assemble(text: str, locate: Locate, span: Span, stage: str, name: str) -> Sh
         op = check.op(ins)
         check.operand_count(ins, op)
         check.modifiers(ins, op)
+        if ins.coissue and (not profile.pixel1 or op.kind != ARITH):
+            raise EffectError("'+' pairs two arithmetic instructions of ps_1_x", ins.span)
         if op.kind == DECL:
             _declare(shader, ins)
             continue

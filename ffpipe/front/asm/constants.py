@@ -16,8 +16,8 @@ from ...ffp import build as b
 from ...ffp.program_builder import ProgramBuilder, UniformValue
 from ...ffp.read import PassStates
 from ...ir.module import Parameter, ParamRef, StateValue
-from ...ir.nodes import VERTEX, Expr, Index
-from ...ir.types import FLOAT4, mat, vec
+from ...ir.nodes import VERTEX, ArrayIndex, Const, Expr, Index
+from ...ir.types import FLOAT4, INT, mat, vec
 from .assemble import Shader
 
 FLOAT_SUFFIXES = ("", "F", "1", "2", "3", "4")
@@ -52,9 +52,9 @@ class Registers:
             param = self.states.effect.parameters.get(value.name)
             if param is None:
                 return 0
-            if per_register == 4 and param.type.is_matrix:
-                return param.type.cols
-            return max(1, param.type.size // per_register) if per_register == 1 else 1
+            if per_register == 1:
+                return param.type.size
+            return _per_element(param) * (param.type.length or 1)
         if isinstance(value, tuple):
             return -(-len(value) // per_register)
         return 0
@@ -118,11 +118,22 @@ class Registers:
         return sv.value
 
 
+def _per_element(param: Parameter) -> int:
+    """Registers one value (one element of an array) of a parameter fills: a matrix one per column."""
+    return param.type.cols if param.type.element.is_matrix else 1
+
+
 def _parameter_register(param: Parameter, k: int, f: ProgramBuilder) -> Expr:
-    """Register k of a parameter: a matrix's column k, or the vector / scalar itself, padded with 0."""
-    value: Expr = b.ref(f.uniform(param.name, param.type, ParamRef(param.name)))
-    if param.type.is_matrix:
-        columns = b.call("transpose", value, type_=mat(param.type.cols, param.type.rows))
-        value = Index(columns, k, vec(param.type.rows))
+    """Register k of a parameter: a matrix's column k, or the vector / scalar itself, padded with 0; of an
+    array parameter, that register of element k // (registers per element)."""
+    var = f.uniform(param.name, param.type, ParamRef(param.name))
+    value: Expr = b.ref(var)
+    element = param.type.element
+    if param.type.is_array:
+        value = ArrayIndex(var, Const(INT, (float(k // _per_element(param)),)))
+        k %= _per_element(param)
+    if element.is_matrix:
+        columns = b.call("transpose", value, type_=mat(element.cols, element.rows))
+        value = Index(columns, k, vec(element.rows))
     size = value.type.size
     return value if size == 4 else b.float4(value, *([0.0] * (4 - size)))

@@ -16,14 +16,15 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from ...ffp import build as b
-from ...ir.nodes import Expr, Select
+from ...ir.nodes import Const, Construct, Expr, Select, Swizzle
 from ...ir.types import FLOAT4, Type, vec
 from .profiles import ALL, DYNAMIC, FLOW, PS, PS1, PS2, VS, VS2
 
 if TYPE_CHECKING:
     from .lower import Lowering
 
-Formula = Callable[["Lowering"], Expr]
+# A formula gives the value written to the destination (None: the instruction writes nothing readable).
+Formula = Callable[["Lowering"], "Expr | None"]
 
 ARITH, TEX, DECL, DEF, FLOWCTL, PHASE, NOP = "arith", "tex", "decl", "def", "flow", "phase", "nop"
 
@@ -54,20 +55,37 @@ class OpDef:
 # ---------------------------------------------------------------- formula helpers
 
 
+def pick(value: Expr, comps: tuple[int, ...]) -> Expr:
+    """Components `comps` of a float4 value, looking through swizzles and replicated scalars, so a masked
+    write of `dp3`'s replicated result reads the dot product once (`r0.w = dot(...)`, not `vec4(dot).w`)."""
+    while isinstance(value, Swizzle):
+        comps = tuple(value.comps[c] for c in comps)
+        value = value.base
+    if isinstance(value, Const) and value.type.base == "float" and not value.type.is_matrix:
+        numbers = value.value if value.type.shape else value.value * 4
+        return Const(vec(len(comps)), tuple(numbers[c] for c in comps))
+    if value.type.shape == ():
+        return value if len(comps) == 1 else Swizzle(value, comps, vec(len(comps)))
+    if isinstance(value, Construct) and len(comps) == 1 and all(a.type.shape == () for a in value.args) \
+            and len(value.args) == value.type.size:
+        return value.args[comps[0]]
+    return b.swz(value, "".join("xyzw"[c] for c in comps))
+
+
 def _x(v: Expr) -> Expr:
-    return b.comp(v, 0)
+    return pick(v, (0,))
 
 
 def _y(v: Expr) -> Expr:
-    return b.comp(v, 1)
+    return pick(v, (1,))
 
 
 def _z(v: Expr) -> Expr:
-    return b.comp(v, 2)
+    return pick(v, (2,))
 
 
 def _w(v: Expr) -> Expr:
-    return b.comp(v, 3)
+    return pick(v, (3,))
 
 
 def _xyz(v: Expr) -> Expr:
@@ -190,9 +208,9 @@ def _row_dot(c: Lowering) -> Expr:
     return _dot3(c.texcoord(c.dest_number), c.src(0))
 
 
-def _pad(c: Lowering) -> Expr:
+def _pad(c: Lowering) -> None:
+    """texm3x2pad / texm3x3pad: a row of the matrix for the instruction that ends it; t<m> is not written."""
     c.push_pad(_row_dot(c))
-    return c.keep_register()
 
 
 def _texm_rows(c: Lowering, count: int) -> list[Expr]:

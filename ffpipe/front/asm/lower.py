@@ -44,7 +44,7 @@ from ...ir.nodes import (
 from ...ir.types import BOOL, FLOAT, FLOAT4, INT, Type, array, vec
 from .assemble import IfBlock, Item, LoopBlock, Shader, read_swizzle, write_mask
 from .constants import Registers
-from .instructions import ARITH, COMPARISONS, FLOWCTL, INSTRUCTIONS, NOP, PHASE, SHIFTS, TEX, OpDef
+from .instructions import ARITH, COMPARISONS, FLOWCTL, INSTRUCTIONS, NOP, PHASE, SHIFTS, TEX, OpDef, pick
 from .registers import DX8_INPUTS, fixed_output_semantic, spelled
 from .syntax import Instruction, Operand, Register
 
@@ -105,11 +105,11 @@ class Lowering:
 
     def _check_outputs(self, program: Program) -> None:
         if program.stage == VERTEX and program.output("POSITION0") is None:
-            raise EffectError(f"vertex shader '{self.shader.name}' never writes its position "
+            raise EffectError("this vertex shader never writes its position "
                               f"({'o0 declared dcl_position' if self.profile.family == 'vs_3' else 'oPos'})",
                               self.shader.span)
         if program.stage == FRAGMENT and program.output("COLOR0") is None:
-            raise EffectError(f"pixel shader '{self.shader.name}' never writes oC0", self.shader.span)
+            raise EffectError("this pixel shader never writes oC0", self.shader.span)
 
     def emit(self, stmt: Stmt) -> None:
         self.statements += 1
@@ -199,7 +199,7 @@ class Lowering:
         if operand.register is None or operand.register.kind != "p":
             raise EffectError(f"'{ins.opcode}' takes a comparison (_gt, _lt, ...) or a predicate p0.x",
                               operand.span)
-        value = b.comp(self.predicate_value(operand), read_swizzle(operand)[3])
+        value = b.comp(self.predicate(), read_swizzle(operand)[3])
         return Unary("!", value, BOOL) if operand.invert else value
 
     def loop_block(self, item: LoopBlock) -> None:
@@ -259,7 +259,7 @@ class Lowering:
             self.write(ins, op, value)
         return False
 
-    def compute(self, ins: Instruction, op: OpDef) -> Expr:
+    def compute(self, ins: Instruction, op: OpDef) -> Expr | None:
         self.comparison = COMPARISONS.get(ins.modifiers[0], "") if ins.modifiers else ""
         assert op.formula is not None, ins.opcode
         return op.formula(self)
@@ -279,7 +279,8 @@ class Lowering:
         if ins.opcode in ("call", "callnz"):
             self.call(ins)
             return False
-        raise EffectError(f"'{ins.opcode}' is not supported here", ins.span)  # pragma: no cover
+        raise EffectError(f"'{ins.opcode}' inside if, rep or loop is not supported (a subroutine returns at its "
+                          "end)", ins.span)
 
     def _set_flag(self, loop: _Loop, cond: Expr | None, ins: Instruction) -> None:
         if loop.flag is None:
@@ -412,7 +413,7 @@ class Lowering:
         return number
 
     def temp(self, kind: str, number: int) -> Var:
-        return self.f.local(f"{kind}{number}", FLOAT4, b.splat(0.0, FLOAT4))
+        return self.f.local(f"{kind}{number}", FLOAT4)  # IR locals start at 0, as D3D9 registers do
 
     def input_register(self, number: int, span: Span) -> Var:
         shader = self.shader
@@ -474,7 +475,7 @@ class Lowering:
                 index = b.add(index, Convert(a0, INT))
         return ArrayIndex(self.array, index)
 
-    def predicate_value(self, operand: Operand) -> Expr:
+    def predicate(self) -> Expr:
         return b.ref(self.f.local("p0", BOOL4, Const(BOOL4, (0.0,) * 4)))
 
     # ------------------------------------------------------------ texture helpers for the formulas
@@ -522,10 +523,6 @@ class Lowering:
         pads, self.pads, self.pad_spans = self.pads, [], []
         return pads
 
-    def keep_register(self) -> Expr | None:
-        """A pad instruction writes nothing a later instruction may read."""
-        return None
-
     # ------------------------------------------------------------ writing the destination
 
     def write(self, ins: Instruction, op: OpDef, value: Expr | None) -> None:
@@ -556,7 +553,7 @@ class Lowering:
             return
         target, scalar = self.output(reg, dest.span)
         if scalar:
-            self.assign(ins, target, b.comp(value, mask[0]), None)
+            self.assign(ins, target, pick(value, mask[:1]), None)
             return
         self.assign(ins, target, value, mask)
 
@@ -582,12 +579,12 @@ class Lowering:
         full = mask is None or mask == (0, 1, 2, 3)
         letters = "xyzw"
         if not full and target.type.is_vector:
-            value = b.swz(value, "".join(letters[c] for c in mask))  # type: ignore[union-attr]
+            value = pick(value, mask)  # type: ignore[arg-type]
         if ins.predicate is not None:
             pred = ins.predicate
             comps = read_swizzle(pred)
             chosen = mask if not full else (0, 1, 2, 3)
-            cond = b.swz(self.predicate_value(pred), "".join(letters[comps[c]] for c in chosen))  # type: ignore
+            cond = b.swz(self.predicate(), "".join(letters[comps[c]] for c in chosen))  # type: ignore
             if pred.invert:
                 cond = Unary("!", cond, cond.type)
             old = b.ref(target) if full else b.swz(b.ref(target), "".join(letters[c] for c in chosen))  # type: ignore

@@ -12,7 +12,7 @@ from pathlib import Path
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 
-from ...diagnostics import EffectError, Span
+from ...diagnostics import NOWHERE, EffectError, Span
 
 _GRAMMAR = Path(__file__).with_name("asm.lark")
 # A position in the assembly text (1-based line and column, length) -> its place in the effect file.
@@ -180,27 +180,61 @@ def _describe(expected: set[str]) -> str:
     return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
 
 
+def is_register(word: str) -> bool:
+    """Whether a word names a register (`r0`, `oPos`, `c12`), not an instruction."""
+    from .registers import NAMES, UNNUMBERED
+
+    try:
+        reg, _mods = split_register(word, NOWHERE)
+    except EffectError:
+        return False
+    return reg.kind in NAMES and reg.kind != "l" and (reg.number is not None or reg.kind in UNNUMBERED)
+
+
+def _missing_comma(text: str, end: int, locate: Locate) -> EffectError | None:
+    """Two registers with only blanks between them on one line before position `end`: the comma between is
+    missing (`mov r0 v0`)."""
+    blank = re.sub(r"(?s)//[^\n]*|;[^\n]*|/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group()), text[:end])
+    words = list(re.finditer(r"[A-Za-z_][A-Za-z0-9_]*", blank))
+    for first, second in zip(words, words[1:], strict=False):
+        between = blank[first.end():second.start()]
+        if not between.strip() and "\n" not in between and is_register(first.group()) \
+                and is_register(second.group()):
+            line = blank.count("\n", 0, second.start()) + 1
+            col = second.start() - (blank.rfind("\n", 0, second.start()) + 1) + 1
+            return EffectError(f"expected ',' before '{second.group()}'", locate(line, col, len(second.group())))
+    return None
+
+
 def parse_assembly(text: str, locate: Locate) -> list[Instruction]:
     """The instructions of `text`; a syntax error is a located EffectError."""
     try:
         tree = _lark().parse(text)
-    except UnexpectedCharacters as exc:
-        raise EffectError(f"unexpected character '{text[exc.pos_in_stream]}' in shader assembly",
-                          locate(exc.line, exc.column, 1)) from None
-    except UnexpectedToken as exc:
-        tok = exc.token
-        if tok.type == "$END":
-            lines = text.splitlines() or [""]
-            span = locate(len(lines), len(lines[-1]) + 1, 1)
-            raise EffectError(f"the shader assembly ends early; expected {_describe(set(exc.expected))}",
-                              span) from None
-        raise EffectError(f"unexpected '{tok.value}' in shader assembly; expected {_describe(set(exc.expected))}",
-                          locate(tok.line, tok.column, max(1, len(tok.value)))) from None
-    except UnexpectedInput as exc:  # pragma: no cover - the two cases above are all lark raises for LALR
-        raise EffectError("shader assembly syntax error", locate(exc.line, exc.column, 1)) from None
+    except UnexpectedInput as exc:
+        end = len(text) if isinstance(exc, UnexpectedToken) and exc.token.type == "$END" else exc.pos_in_stream
+        missing = _missing_comma(text, end or 0, locate)
+        if missing is not None:
+            raise missing from None
+        raise _syntax_error(exc, text, locate) from None
     try:
         return _ToInstructions(locate).transform(tree)
     except VisitError as exc:
         if isinstance(exc.orig_exc, EffectError):
             raise exc.orig_exc from None
         raise
+
+
+def _syntax_error(exc: UnexpectedInput, text: str, locate: Locate) -> EffectError:
+    if isinstance(exc, UnexpectedCharacters):
+        return EffectError(f"unexpected character '{text[exc.pos_in_stream]}' in shader assembly",
+                           locate(exc.line, exc.column, 1))
+    assert isinstance(exc, UnexpectedToken)
+    tok, expected = exc.token, _describe(set(exc.expected))
+    if tok.type == "$END":
+        lines = text.splitlines() or [""]
+        words = re.findall(r"[A-Za-z_][A-Za-z0-9_]*", re.sub(r"(?s)//[^\n]*|;[^\n]*|/\*.*?\*/", " ", text))
+        after = f" after '{words[-1]}'" if words else ""
+        return EffectError(f"the shader assembly ends early{after}; expected {expected}",
+                           locate(len(lines), len(lines[-1]) + 1, 1))
+    return EffectError(f"unexpected '{tok.value}' in shader assembly; expected {expected}",
+                       locate(tok.line, tok.column, max(1, len(tok.value))))

@@ -3,6 +3,7 @@ samplers, techniques and passes with resolved states, and a Program for every `c
 
 from __future__ import annotations
 
+import os
 import re
 
 from ...diagnostics import Diagnostics, EffectError, Source, Span, suggest
@@ -10,6 +11,7 @@ from ...ffp import states as S
 from ...ir.module import Effect, Parameter, ParamRef, Pass, SamplerDecl, StateValue, Technique, TextureDecl
 from ...ir.nodes import FRAGMENT, TEXTURE, VERTEX, Const, Program
 from ...ir.types import FLOAT4, SAMPLER2D, Type
+from ..asm import AsmShader, assemble_block
 from . import ast
 from .context import GlobalEnv, ProgramBuilder, Scope
 from .program import HlslLowerer, referenced_vars
@@ -199,7 +201,7 @@ class EffectLowerer:
         for key in RESOURCE_ANNOTATIONS:
             a = by_key.get(key)
             if a is not None and isinstance(a.value, str):
-                decl.resource = a.value  # as written: the scene searches for it (effect folder, -I, cwd)
+                decl.resource = self._resource_path(a.value)
                 break
         for key in ("width", "height"):
             a = by_key.get(key)
@@ -218,6 +220,11 @@ class EffectLowerer:
                 "the 'function' annotation names a function: string function = \"Fn\";", function.value_span
             )
         return decl, function.value, function.value_span
+
+    def _resource_path(self, value: str) -> str:
+        if os.path.isabs(value) or self.source.path.startswith("<"):
+            return value
+        return os.path.normpath(os.path.join(os.path.dirname(self.source.path), value))
 
     def _sampler(self, item: ast.GlobalDecl) -> None:
         if item.init is None:
@@ -315,10 +322,16 @@ class EffectLowerer:
             )
         return self._program(stage, fn, sv.args, sv.span)
 
-    def _assemble(self, state: str, block: ast.AsmBlock) -> Program:
-        """A shader written in D3D9 assembly (`asm { ... }`); the hook for a shader-assembly front end."""
-        raise EffectError(f"{state} = asm {{ ... }}: shaders in D3D9 assembly are not supported yet; write the "
-                          "shader in HLSL", block.span)
+    def _assemble(self, state: str, block: ast.AsmBlock) -> AsmShader:
+        """A shader written in D3D9 assembly (`asm { ... }`), checked now and lowered per pass (front/asm)."""
+        body = block.body_span
+
+        def locate(line: int, col: int, length: int) -> Span:
+            return Span(body.source, body.line + line - 1, body.col + col - 1 if line == 1 else col, length)
+
+        stage = VERTEX if state == "VertexShader" else FRAGMENT
+        name = f"asm_{'vs' if stage == VERTEX else 'ps'}_{block.span.line}"
+        return assemble_block(block.text, locate, block.span, stage, name)
 
     def _state_index(self, expr: ast.Expr) -> int:
         """The index of a shader array in a state: a constant, or a parameter read from its initializer."""
