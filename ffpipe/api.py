@@ -38,6 +38,7 @@ class RenderOptions:
     pixel_center: str = "d3d9"
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     time: float = 0.0
+    binds: dict[str, str] = field(default_factory=dict)  # --bind PARAM=SEMANTIC
 
 
 def preprocess_file(path: str | Path, *, defines: Mapping[str, str] | None = None,
@@ -113,7 +114,7 @@ def build(effect: Effect, options: RenderOptions, technique: Technique, passes: 
 
     return build_frame(effect, technique, options.mesh, options.size, options.sets, options.textures,
                        pixel_center=options.pixel_center, clear_color=options.clear_color, time=options.time,
-                       base_dir=Path.cwd(), passes=passes, diagnostics=diagnostics)
+                       base_dir=Path.cwd(), passes=passes, diagnostics=diagnostics, binds=options.binds)
 
 
 def render(effect: Effect, options: RenderOptions, backend_name: str = "gpu", *,

@@ -78,7 +78,9 @@ def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512
     p.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter: a comma list, 16 numbers for a matrix, or a D3DCOLOR 0xAARRGGBB")
     p.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=FILE",
-                   help="bind an image file to a texture parameter")
+                   help="bind an image file to a texture, a sampler, or a sampler index (0=FILE)")
+    p.add_argument("--bind", dest="binds", action="append", default=[], metavar="PARAM=SEMANTIC",
+                   help="bind a parameter as if it had a semantic ffpipe binds (WVP=WORLDVIEWPROJECTION)")
     p.add_argument("--pixel-center", choices=PIXEL_CENTER_MODES, default="d3d9",
                    help="d3d9: move pixel centres as Direct3D 9 does (default); gl: leave GL's")
     p.add_argument("--clear", type=_color, default=(0.0, 0.0, 0.0, 1.0), metavar="0xAARRGGBB",
@@ -91,7 +93,7 @@ def _options(args: argparse.Namespace) -> api.RenderOptions:
     return api.RenderOptions(technique=args.technique, pass_name=args.pass_name, mesh=args.mesh,
                              size=args.size, sets=_pairs(args.sets, "--set"),
                              textures=_pairs(args.textures, "--texture"), pixel_center=args.pixel_center,
-                             clear_color=args.clear, time=args.time)
+                             clear_color=args.clear, time=args.time, binds=_pairs(args.binds, "--bind"))
 
 
 def _load(args: argparse.Namespace, diag: Diagnostics):

@@ -35,20 +35,30 @@ class Geometry:
         return next(iter(self.attributes.values())).shape[0] if self.attributes else 0
 
 
+TEXTURE_KINDS = ("2d", "cube", "volume")
+
+
 @dataclass
 class TextureImage:
     """RGBA8 texels exactly as uploaded: `levels[0]` is (H, W, 4) uint8, row 0 the top of the image;
-    further levels are the box-filtered mip chain (present only when a sampler asks for mipmaps)."""
+    further levels are the mip chain (stored in the file, or box-filtered; present only when a sampler asks
+    for mipmaps).
+
+    `kind` "cube" and "volume" hold a cube map's six faces or a volume's slices: each level is (6, H, W, 4),
+    faces in D3D9 order +X, -X, +Y, -Y, +Z, -Z, or (D, H, W, 4), slice 0 nearest w = 0. No sampler reads
+    those kinds yet: the scene gives 2D samplers a "2d" image (the first face or slice).
+    """
 
     levels: list[np.ndarray]
+    kind: str = "2d"
 
     @property
     def width(self) -> int:
-        return self.levels[0].shape[1]
+        return self.levels[0].shape[-2]
 
     @property
     def height(self) -> int:
-        return self.levels[0].shape[0]
+        return self.levels[0].shape[-3]
 
 
 @dataclass

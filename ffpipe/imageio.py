@@ -1,9 +1,11 @@
-"""PNG in and out through Pillow; RGBA8 arrays with row 0 the top of the image. Writes are atomic."""
+"""Images in and out: PNG written through Pillow (atomically), texture files read as RGBA8 with row 0 the top
+of the image (DDS by ffpipe's own reader, TGA, BMP, JPG, PNG and the rest through Pillow)."""
 
 from __future__ import annotations
 
 import os
 import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -51,3 +53,41 @@ def load_png(path: str | Path) -> np.ndarray:
         raise UsageError(f"no such image: {file}") from None
     except (UnidentifiedImageError, OSError) as err:
         raise UsageError(f"cannot read image {file}: {err}") from None
+
+
+@dataclass
+class TextureFile:
+    """A texture file's texels as stored. `kind` is "2d", "cube" or "volume"; `levels[i]` is mip level i as
+    RGBA8 uint8: (H, W, 4) for 2d, (F, H, W, 4) for a cube map's faces (named in `faces`, D3D9 order +X, -X,
+    +Y, -Y, +Z, -Z), (D, H, W, 4) for a volume's depth slices. `format` names what the file stores."""
+
+    kind: str
+    levels: list[np.ndarray]
+    format: str
+    faces: tuple[str, ...] = ()
+
+
+def load_texture_file(path: str | Path) -> TextureFile:
+    """A texture file with every surface it stores (DDS: mips, faces, slices; other formats: one 2D level);
+    a missing, unreadable or unsupported file is a UsageError naming it."""
+    from .dds import MAGIC, DdsError, read_dds
+
+    file = Path(path)
+    try:
+        data = file.read_bytes()
+    except FileNotFoundError:
+        raise UsageError(f"texture image '{file}' does not exist") from None
+    except OSError as err:
+        raise UsageError(f"cannot read texture image '{file}': {err.strerror}") from None
+    if data[:4] == MAGIC:
+        try:
+            return read_dds(data)
+        except DdsError as err:
+            raise UsageError(f"cannot read texture image '{file}': {err}") from None
+    try:
+        with Image.open(file) as img:
+            fmt = img.format or "image"
+            texels = np.asarray(img.convert("RGBA"), dtype=np.uint8).copy()
+    except (UnidentifiedImageError, OSError, ValueError) as err:
+        raise UsageError(f"cannot read texture image '{file}': {err}") from None
+    return TextureFile("2d", [texels], fmt)

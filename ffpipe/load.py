@@ -24,6 +24,7 @@ def load(path: str | Path, *, diagnostics: Diagnostics | None = None, strict: bo
         raise UsageError(f"no such effect file: {file}")
     # .yaml/.yml go to the YAML front end
     effect = front.parse_file(file, diag, defines=defines, include_dirs=include_dirs)
+    effect.include_dirs = [str(d) for d in include_dirs]  # texture files are searched there too
     return lower_effect(effect, diag)
 
 
@@ -32,7 +33,9 @@ def load_text(text: str, path: str = "<string>", *, diagnostics: Diagnostics | N
               include_dirs: Sequence[str | Path] = ()) -> Effect:
     """Like `load`, for .fx text held in memory (`path` names it in messages and anchors #include)."""
     diag = diagnostics if diagnostics is not None else Diagnostics(strict=strict)
-    return lower_effect(front.parse_text(text, path, diag, defines=defines, include_dirs=include_dirs), diag)
+    effect = front.parse_text(text, path, diag, defines=defines, include_dirs=include_dirs)
+    effect.include_dirs = [str(d) for d in include_dirs]
+    return lower_effect(effect, diag)
 
 
 def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:

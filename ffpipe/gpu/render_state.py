@@ -5,9 +5,11 @@ from __future__ import annotations
 from typing import Any
 
 from ..back.glsl import conventions
+from ..ffp.states import ENUMS
 from ..ir.module import RenderState
 from .gl import GL, POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT
 
+_WIREFRAME = ENUMS["FILL"]["WIREFRAME"]
 # moderngl spells depth functions as operators.
 _DEPTH_FUNC_TEXT = {0x0200: "0", 0x0201: "<", 0x0202: "==", 0x0203: "<=", 0x0204: ">", 0x0205: "!=",
                     0x0206: ">=", 0x0207: "1"}
@@ -43,6 +45,7 @@ def apply(ctx: Any, gl: GL, fbo: Any, state: RenderState) -> None:
     # first vertex of a primitive, D3D9's provoking vertex (GL's default is the last).
     ctx.enable(moderngl.PROGRAM_POINT_SIZE)
     ctx.line_width = 1.0
+    ctx.wireframe = state.fill_mode == _WIREFRAME  # glPolygonMode(GL_FRONT_AND_BACK, GL_LINE / GL_FILL)
     ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION if state.flat_shading else moderngl.LAST_VERTEX_CONVENTION
     gl.glPointParameteri(POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT)
     fbo.use()  # moderngl applies the framebuffer's masks when it binds it

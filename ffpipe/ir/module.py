@@ -40,7 +40,8 @@ class Parameter:
 
 @dataclass
 class TextureDecl:
-    """A texture parameter: an image file (`resource`, relative to the effect) or a texture shader (`function`)."""
+    """A texture parameter: an image file (`resource`, as the annotation writes it; the scene finds it) or a
+    texture shader (`function`)."""
 
     name: str
     resource: str | None = None
@@ -135,6 +136,7 @@ class RenderState:
     point_size_max: float = 64.0
     point_sprite: bool = False
     flat_shading: bool = False  # ShadeMode = FLAT: COLORn take the provoking (first) vertex's values
+    fill_mode: int = 3  # FillMode: SOLID (3) fills triangles, WIREFRAME (2) draws their edges as lines
 
 
 @dataclass
@@ -177,6 +179,8 @@ class Effect:
     textures: dict[str, TextureDecl] = field(default_factory=dict)
     samplers: dict[str, SamplerDecl] = field(default_factory=dict)
     techniques: list[Technique] = field(default_factory=list)
+    # The -I folders the effect was loaded with; texture files are searched there too.
+    include_dirs: list[str] = field(default_factory=list)
 
     @property
     def path(self) -> str:

@@ -1,6 +1,7 @@
 """One draw's primitives from clip space to interpolation tables and covered quads, per primitive kind.
 
-Triangles go through `clip` -> `setup` -> `coverage`; lines through `lines`; points through `points`. All three
+Triangles go through `clip` -> `setup` -> `coverage` (under FillMode WIREFRAME, `wireframe` turns them into
+lines); lines through `lines`; points through `points`. All three
 end in the same two tables, so shading, derivatives and merging downstream do not know the kind: `Planes`
 (what every pixel of a primitive interpolates) and `Quads` (the 2x2 quads it touches, in primitive order).
 """
@@ -12,14 +13,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..diagnostics import UsageError
+from ..ffp.states import ENUMS
 from ..frame import LINES, PRIMITIVE_VERTICES, TRIANGLES, Geometry
 from ..ir.module import RenderState
 from .clip import clip_triangles, to_gl_depth
 from .coverage import Quads, rasterize, rasterize_at, rasterize_polygons
 from .interpolate import Planes, planes
-from .lines import clip_lines, line_candidates, line_planes, setup_lines
+from .lines import ClippedLines, clip_lines, line_candidates, line_planes, setup_lines
 from .points import PointSetup, point_planes, point_sizes, setup_points
 from .setup import setup_triangles
+from .wireframe import triangle_edges
+
+WIREFRAME = ENUMS["FILL"]["WIREFRAME"]
 
 
 @dataclass
@@ -49,6 +54,9 @@ def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarra
     if indices.ndim != 2 or indices.shape[1] != per:
         raise UsageError(f"geometry indices of {geometry.primitive} must be (N, {per}), not {indices.shape}")
     gl = to_gl_depth(positions)
+    if geometry.primitive == TRIANGLES and render.fill_mode == WIREFRAME:
+        cut = triangle_edges(gl, varyings, indices, render.cull_mode, size, render.flat_shading)
+        return _lines(cut, indices, flat, size)
     if geometry.primitive == TRIANGLES:
         clipped = clip_triangles(gl, varyings, indices)
         setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, width, height,
@@ -56,13 +64,18 @@ def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarra
         tables = planes(setup, clipped.varyings, indices[setup.prims, 0], flat)
         return Rasterized(tables, rasterize(setup, width, height), setup.prims)
     if geometry.primitive == LINES:
-        cut = clip_lines(gl, varyings, indices)
-        lines = setup_lines(cut.positions, cut.lines, cut.prims, width, height, cut.first_new)
-        tables = line_planes(lines, cut.varyings, indices[lines.prims, 0], flat)
-        quads = rasterize_at(lines.fixed, *line_candidates(lines, width, height), width, height)
-        return Rasterized(tables, quads, lines.prims)
+        return _lines(clip_lines(gl, varyings, indices), indices, flat, size)
     if sizes is None:
         sizes = point_sizes(None, render, positions.shape[0])
     points = setup_points(gl, indices, sizes, width, height)
     return Rasterized(point_planes(points, varyings), rasterize_polygons(points.fixed, width, height),
                       points.prims, points if render.point_sprite else None)
+
+
+def _lines(cut: ClippedLines, indices: np.ndarray, flat: np.ndarray | None, size: tuple[int, int]) -> Rasterized:
+    """Clipped lines (of a line list, or a wireframe triangle's edges) set up, covered and interpolated."""
+    width, height = size
+    lines = setup_lines(cut.positions, cut.lines, cut.prims, width, height, cut.first_new)
+    tables = line_planes(lines, cut.varyings, indices[lines.prims, 0], flat)
+    quads = rasterize_at(lines.fixed, *line_candidates(lines, width, height), width, height)
+    return Rasterized(tables, quads, lines.prims)

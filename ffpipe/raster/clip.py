@@ -63,8 +63,13 @@ def outcodes(pos: np.ndarray) -> np.ndarray:
     return codes
 
 
-def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int) -> tuple[np.ndarray, np.ndarray]:
-    """One Sutherland-Hodgman step for m polygons (m, MAX_POLY, D) with `count` vertices each."""
+def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int,
+                edge_flags: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """One Sutherland-Hodgman step for m polygons (m, MAX_POLY, D) with `count` vertices each.
+
+    With `edge_flags`, columns -3 and -2 are flags of each vertex's outgoing edge (the edge's own flag, and
+    the vertex's edge flag): a new vertex keeps the cut edge's flag, and where the polygon leaves the plane
+    its vertex flag is cleared, so the edge it starts, along the plane, is not drawn (Mesa's rule)."""
     m, cap, dim = poly.shape
     d = PLANES[plane](poly)  # (m, cap)
     slots = np.arange(cap)
@@ -84,6 +89,9 @@ def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int) -> tuple[np.nda
         t = (np.where(from_a, -d, d_next) / denom).astype(F32)
     cut = near + t[:, :, None] * (far - near)
     cut[:, :, -1] = -1.0  # last column: source vertex index, none for a new vertex
+    if edge_flags:
+        cut[:, :, -3] = poly[:, :, -3]
+        cut[:, :, -2] = np.where(inside, F32(0), poly[:, :, -2])
     # Interleave (self, cut) per edge and compact the emitted ones to the front, in order.
     both = np.stack([poly, cut], axis=2).reshape(m, 2 * cap, dim)
     emit = np.stack([emit_self, emit_cut], axis=2).reshape(m, 2 * cap)
@@ -93,6 +101,32 @@ def _clip_plane(poly: np.ndarray, count: np.ndarray, plane: int) -> tuple[np.nda
     rows, cols = np.nonzero(emit & (dest < cap))
     out[rows, dest[rows, cols]] = both[rows, cols]
     return out, np.minimum(new_count, cap)
+
+
+def clip_polygons(data: np.ndarray, triangles: np.ndarray, mask: np.ndarray,
+                  edge_flags: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """Clip triangles `triangles` (T, 3) of the vertex table `data` (V, D: the position first, the source
+    vertex index last) against the planes each one's `mask` names: polygons (T, MAX_POLY, D) and their
+    vertex counts, 0 for polygons with non-finite distances (Mesa drops those)."""
+    poly = np.zeros((triangles.shape[0], MAX_POLY, data.shape[1]), dtype=F32)
+    poly[:, :3] = data[triangles]
+    count = np.full(triangles.shape[0], 3, dtype=np.int64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        for plane in range(len(PLANES)):
+            sel = np.nonzero(((mask >> plane) & 1).astype(bool) & (count >= 3))[0]
+            if sel.size:
+                poly[sel], count[sel] = _clip_plane(poly[sel], count[sel], plane, edge_flags)
+    finite = np.isfinite(poly[:, :, :4]).all(axis=2) | (np.arange(MAX_POLY)[None, :] >= count[:, None])
+    return poly, np.where(finite.all(axis=1), count, 0)
+
+
+def polygon_pool(data: np.ndarray, poly: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The vertex pool (the rows of `data`, then every polygon slot; the source column dropped) and the pool
+    index of each polygon slot, flattened (T * MAX_POLY,): a slot that kept an original vertex points at it."""
+    flat = poly.reshape(-1, poly.shape[2])
+    src = flat[:, -1].astype(np.int64)
+    pool = np.concatenate([data, flat], axis=0)[:, :-1]
+    return pool, np.where(src >= 0, src, data.shape[0] + np.arange(flat.shape[0]))
 
 
 def clip_triangles(positions: np.ndarray, varyings: np.ndarray, triangles: np.ndarray) -> Clipped:
@@ -109,28 +143,13 @@ def clip_triangles(positions: np.ndarray, varyings: np.ndarray, triangles: np.nd
     if todo.size == 0:
         return Clipped(positions, varyings, triangles[keep], keep, positions.shape[0])
 
-    k = varyings.shape[1]
     source = np.arange(positions.shape[0], dtype=F32)[:, None]  # exact below 2**24 vertices
     data = np.concatenate([positions, varyings, source], axis=1)
-    poly = np.zeros((todo.size, MAX_POLY, 5 + k), dtype=F32)
-    poly[:, :3] = data[triangles[todo]]
-    count = np.full(todo.size, 3, dtype=np.int64)
-    mask = any_out[todo]
-    with np.errstate(invalid="ignore", over="ignore"):
-        for plane in range(len(PLANES)):
-            sel = np.nonzero(((mask >> plane) & 1).astype(bool) & (count >= 3))[0]
-            if sel.size:
-                poly[sel], count[sel] = _clip_plane(poly[sel], count[sel], plane)
-    # Mesa drops a polygon whose plane distances are not finite.
-    finite = np.isfinite(poly[:, :, :4]).all(axis=2) | (np.arange(MAX_POLY)[None, :] >= count[:, None])
-    count = np.where(finite.all(axis=1), count, 0)
+    poly, count = clip_polygons(data, triangles[todo], any_out[todo])
 
     # Fan (v[i-1], v[i], v[0]) for i = 2..n-1, the order Mesa emits with the last vertex provoking.
     base = positions.shape[0]
-    flat = poly.reshape(-1, 5 + k)
-    src = flat[:, -1].astype(np.int64)
-    pool = np.concatenate([data, flat], axis=0)[:, :-1]
-    slot = np.where(src >= 0, src, base + np.arange(flat.shape[0]))  # pool index of each polygon slot
+    pool, slot = polygon_pool(data, poly)
     poly_of, fan = np.nonzero(np.arange(2, MAX_POLY)[None, :] < count[:, None])
     i = fan + 2
     first = poly_of * MAX_POLY

@@ -20,8 +20,11 @@ from ..ffp.program_builder import UniformValue
 from ..ir.module import Effect, Parameter, ParamRef, Pass
 from ..ir.nodes import Program, Var
 from ..ir.types import Type
-from .semantics import SceneContext, semantic_key, semantic_value
+from .semantics import SEMANTICS, SceneContext, semantic_key, semantic_value
 from .values import parse_value
+
+BOUND_SEMANTICS = ("WORLD", "VIEW", "PROJECTION", "WORLDVIEW", "VIEWPROJECTION", "WORLDVIEWPROJECTION",
+                   "CAMERAPOSITION", "VIEWPOSITION", "TIME")
 
 Override = str | np.ndarray | tuple | list | float | int
 
@@ -44,6 +47,20 @@ def parse_overrides(effect: Effect, sets: Mapping[str, Override] | None) -> dict
                 raise UsageError(f"--set {name}: a {param.type} takes {param.type.size} number(s), "
                                  f"got {value.size}")
             out[name] = value.reshape(param.type.value_shape)
+    return out
+
+
+def check_binds(effect: Effect, binds: Mapping[str, str] | None) -> dict[str, str]:
+    """Check every `--bind PARAM=SEMANTIC`: PARAM a parameter of the effect, SEMANTIC one ffpipe binds."""
+    out: dict[str, str] = {}
+    for name, semantic in (binds or {}).items():
+        if name not in effect.parameters:
+            raise UsageError(f"--bind {name}: the effect has no parameter '{name}'" + suggest(name, effect.parameters))
+        if semantic_key(semantic) is None:
+            raise UsageError(f"--bind {name}={semantic}: '{semantic}' is not a semantic ffpipe binds"
+                             + suggest(semantic, SEMANTICS), notes=[f"ffpipe binds {', '.join(BOUND_SEMANTICS)} "
+                                                                    "and their INVERSE/TRANSPOSE variants"])
+        out[name] = semantic
     return out
 
 
@@ -78,10 +95,12 @@ def _initializer(param: Parameter) -> np.ndarray:
 class UniformBinder:
     """Binds uniforms for one frame; parameter values are resolved once and shared by all passes."""
 
-    def __init__(self, effect: Effect, ctx: SceneContext, overrides: Mapping[str, np.ndarray] | None = None):
+    def __init__(self, effect: Effect, ctx: SceneContext, overrides: Mapping[str, np.ndarray] | None = None,
+                 binds: Mapping[str, str] | None = None):
         self.effect = effect
         self.ctx = ctx
         self.overrides = dict(overrides or {})
+        self.binds = dict(binds or {})  # parameter -> semantic, from --bind (checked by check_binds)
         self._params: dict[str, np.ndarray] = {}
 
     def parameter(self, name: str) -> np.ndarray:
@@ -94,8 +113,8 @@ class UniformBinder:
                               + suggest(name, self.effect.parameters))
         if name in self.overrides:
             value = fit_value(self.overrides[name], param.type, f"--set {name}")
-        elif (scene := semantic_value(param.semantic, self.ctx)) is not None:
-            value = fit_value(scene, param.type, f"semantic {param.semantic} of '{name}'")
+        elif (scene := semantic_value(semantic := self.binds.get(name, param.semantic), self.ctx)) is not None:
+            value = fit_value(scene, param.type, f"semantic {semantic} of '{name}'")
         elif param.value is not None:
             value = _initializer(param)
         else:
@@ -106,12 +125,11 @@ class UniformBinder:
     def _unbound(self, param: Parameter) -> UsageError:
         size = param.type.size
         example = ",".join(["0"] * size) if size <= 4 else f"<{size} numbers>"
-        how = f"bind it with --set {param.name}={example}, give it an initializer, or give it a semantic " \
-              "ffpipe binds (WORLDVIEWPROJECTION, CAMERAPOSITION, TIME, ...)"
+        how = f"bind it with --set {param.name}={example}, with --bind {param.name}=SEMANTIC, give it an " \
+              "initializer, or give it a semantic ffpipe binds (WORLDVIEWPROJECTION, CAMERAPOSITION, TIME, ...)"
         if param.semantic and semantic_key(param.semantic) is None:
-            why = f"its semantic '{param.semantic}' is not one ffpipe binds" + suggest(
-                param.semantic, ("WORLD", "VIEW", "PROJECTION", "WORLDVIEW", "VIEWPROJECTION",
-                                 "WORLDVIEWPROJECTION", "CAMERAPOSITION", "VIEWPOSITION", "TIME"))
+            why = f"its semantic '{param.semantic}' is not one ffpipe binds" + suggest(param.semantic,
+                                                                                       BOUND_SEMANTICS)
         else:
             why = "it has no semantic and no initializer"
         return UsageError(f"parameter '{param.name}' ({param.type}) has no value: {why}", param.span,

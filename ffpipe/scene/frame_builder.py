@@ -19,7 +19,7 @@ from ..ffp.device import DEFAULT_DEVICE
 from ..ffp.states import MISSING_VERTEX_COLORS
 from ..frame import PIXEL_CENTER_MODES, Draw, DrawPass, Frame, Geometry
 from ..ir.module import Effect, Pass, Technique
-from .bind import Override, UniformBinder, parse_overrides
+from .bind import Override, UniformBinder, check_binds, parse_overrides
 from .camera import SceneMatrices
 from .lowering import lowered_passes
 from .meshes import make_mesh, scene_for
@@ -94,14 +94,15 @@ def check_attributes(pass_: Pass, geometry: Geometry, what: str) -> None:
 
 
 def bind_draw(effect: Effect, passes: list[Pass], geometry: Geometry, binder: UniformBinder,
-              textures: Mapping[str, str | Path] | None, what: str) -> Draw:
+              textures: Mapping[str, str | Path] | None, what: str, diagnostics: Diagnostics | None = None) -> Draw:
     """One Draw: lowered `passes` over `geometry` (missing elements supplied), every uniform and sampler bound;
-    `what` names the geometry in messages."""
+    `what` names the geometry in messages; warnings (a texture that reads the placeholder) go to
+    `diagnostics`."""
     geometry = with_default_elements(geometry, passes)
     bound = []
     for pass_ in passes:
         check_attributes(pass_, geometry, what)
-        samplers = resolve_textures(effect, pass_, textures, uniforms_for=binder.program)
+        samplers = resolve_textures(effect, pass_, textures, uniforms_for=binder.program, diagnostics=diagnostics)
         bound.append(DrawPass(pass_, binder.pass_(pass_), samplers))
     return Draw(geometry, bound)
 
@@ -122,14 +123,15 @@ def build_frame(effect: Effect, technique_name: str | Technique | None, mesh_spe
                 clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0),
                 time: float = 0.0, base_dir: str | Path | None = None,
                 scene: SceneMatrices | None = None, passes: list[Pass] | None = None,
-                diagnostics: Diagnostics | None = None) -> Frame:
+                diagnostics: Diagnostics | None = None, binds: Mapping[str, str] | None = None) -> Frame:
     """A Frame for a technique (by name, the first when None, or the Technique itself) drawn on `mesh_spec`
     at `size` = (width, height) on D3D9's default device state.
 
     The passes are lowered again (cached) for the mesh's vertex format. `sets` maps parameter names to `--set`
     text (or numbers), `textures` texture names to image files; `scene` replaces the mesh's default camera;
     relative mesh paths start at `base_dir`; `passes` draws only those passes (of the technique, in the order
-    given) instead of all of them; warnings of the lowering go to `diagnostics`.
+    given) instead of all of them; warnings of the lowering and of the textures go to `diagnostics`; `binds`
+    gives parameters a semantic (`--bind WVP=WORLDVIEWPROJECTION`).
     """
     check_pixel_center(pixel_center)
     w, h = check_size(size)
@@ -139,10 +141,11 @@ def build_frame(effect: Effect, technique_name: str | Technique | None, mesh_spe
     check_texture_overrides(effect, textures)
     geometry = make_mesh(mesh_spec, base_dir)
     matrices = scene if scene is not None else scene_for(mesh_spec, geometry, (w, h))
-    binder = UniformBinder(effect, SceneContext(matrices, float(time), (w, h)), overrides)
+    binder = UniformBinder(effect, SceneContext(matrices, float(time), (w, h)), overrides,
+                           check_binds(effect, binds))
     device = DEFAULT_DEVICE.with_vertex_format(geometry.attributes)
     lowered = lowered_passes(effect, technique, passes, device, diagnostics)
-    draw = bind_draw(effect, lowered, geometry, binder, textures, f"mesh '{mesh_spec}'")
+    draw = bind_draw(effect, lowered, geometry, binder, textures, f"mesh '{mesh_spec}'", diagnostics)
     return Frame((w, h), [draw], check_clear_color(clear_color), pixel_center)
 
 

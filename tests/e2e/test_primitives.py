@@ -32,10 +32,11 @@ def renderer(name: str):
     return api.backend(name)
 
 
-def clip(xy_d3d, z: float = 0.5) -> np.ndarray:
+def clip(xy_d3d, z: float = 0.5, size: tuple[int, int] = (W, H)) -> np.ndarray:
     """D3D9 window positions (x right, y down, pixel centres on integers) as clip positions with w = 1."""
     xy = np.asarray(xy_d3d, dtype=np.float64).reshape(-1, 2)
-    return np.column_stack([2 * xy[:, 0] / W - 1, 1 - 2 * xy[:, 1] / H, np.full(len(xy), z),
+    width, height = size
+    return np.column_stack([2 * xy[:, 0] / width - 1, 1 - 2 * xy[:, 1] / height, np.full(len(xy), z),
                             np.ones(len(xy))]).astype(np.float32)
 
 
@@ -115,6 +116,20 @@ def test_point_sizes_come_from_psize_and_are_clamped(backend):
     attrs = {"COLOR0": np.ones((2, 4)), "PSIZE0": np.array([[10.0], [0.25]])}
     image = draw(backend, "points", clip([(6, 6), (20, 14)]), attrs, render)
     assert np.array_equal(covered(image), box(4, 7, 4, 7) | box(19, 20, 13, 14))
+
+
+@BACKENDS
+def test_sizes_below_one_draw_one_pixel_and_llvmpipes_largest_point_is_255(backend):
+    # Measured on llvmpipe: a size of 0.25, 0 or -3 still covers the point's own pixel; sizes past 255 draw
+    # 255 pixels (x in [5 - 127.5, 5 + 127.5) covers 0..132 of a 140-pixel-wide screen).
+    render = RenderState(z_enable=False, point_size_min=-10, point_size_max=1000)
+    attrs = {"COLOR0": np.ones((3, 4)), "PSIZE0": np.array([[0.25], [0.0], [-3.0]])}
+    image = draw(backend, "points", clip([(2, 2), (6, 2), (10, 2)]), attrs, render)
+    assert np.array_equal(covered(image), box(2, 2, 2, 2) | box(6, 6, 2, 2) | box(10, 10, 2, 2))
+    wide = draw(backend, "points", clip([(5, 5)], size=(140, 12)), {"COLOR0": np.ones((1, 4)),
+                                                                      "PSIZE0": np.array([[300.0]])},
+                render, size=(140, 12))
+    assert covered(wide).all(axis=0).tolist() == [True] * 133 + [False] * 7
 
 
 @BACKENDS
@@ -217,11 +232,34 @@ def test_a_flat_shaded_strip_colours_triangle_i_with_vertex_i(backend):
         assert tuple(image[y, x]) == tuple(np.round(colour * 255).astype(int)), (x, y)
 
 
+@BACKENDS
+def test_a_wireframe_triangle_draws_its_three_edges_as_lines(backend):
+    # (2, 2), (12, 2), (2, 12), all on pixel centres: the edges run v2 -> v0 (column 2, rows 12 down to 3: the
+    # last pixel is not drawn), v0 -> v1 (row 2, columns 2..11) and v1 -> v2 (the diagonal through the centres
+    # (12, 2), (11, 3), ..., (3, 11)); each corner pixel is the first pixel of one edge.
+    image = draw(backend, "triangles", clip([(2, 2), (12, 2), (2, 12)]), {"COLOR0": np.ones((3, 4))},
+                 RenderState(z_enable=False, cull_mode=1, fill_mode=2))
+    expected = box(2, 2, 3, 12) | box(2, 11, 2, 2)
+    for x in range(3, 13):
+        expected[14 - x, x] = True
+    assert np.array_equal(covered(image), expected)
+
+
+@BACKENDS
+def test_wireframe_culls_before_it_draws_edges(backend):
+    # The same triangle is clockwise on the screen (y down): CullMode CW drops it, CCW keeps it.
+    pos = clip([(2, 2), (12, 2), (2, 12)])
+    for cull, drawn in ((2, 0), (3, 30)):
+        image = draw(backend, "triangles", pos, {"COLOR0": np.ones((3, 4))},
+                     RenderState(z_enable=False, cull_mode=cull, fill_mode=2))
+        assert covered(image).sum() == drawn
+
+
 def random_frame(primitive: str, seed: int, render: RenderState, count: int) -> Frame:
-    """Random points or lines over and around a 96x80 screen, perspective w, colours, texture coordinates and
-    (for points) PSIZE; drawn in order with the depth test on."""
+    """Random points, lines or (wireframe) triangles over and around a 96x80 screen, perspective w, colours,
+    texture coordinates and (for points) PSIZE; drawn in order with the depth test on."""
     rng = np.random.default_rng(seed)
-    per = 1 if primitive == "points" else 2
+    per = {"points": 1, "lines": 2, "triangles": 3}[primitive]
     n = count * per
     w = np.round(rng.uniform(0.5, 2.0, n) * 64) / 64
     xy = rng.uniform(-1.15, 1.15, (n, 2)) * w[:, None]
@@ -247,9 +285,11 @@ def random_frame(primitive: str, seed: int, render: RenderState, count: int) -> 
     ("points", RenderState(point_sprite=True, flat_shading=True, point_size_max=9)),
     ("lines", RenderState()),
     ("lines", RenderState(flat_shading=True)),
+    ("triangles", RenderState(fill_mode=2, cull_mode=1)),
+    ("triangles", RenderState(fill_mode=2, flat_shading=True)),
 ])
 @pytest.mark.parametrize("seed", [1, 2])
-def test_gpu_and_interpreter_agree_on_points_and_lines(primitive, render, seed):
+def test_gpu_and_interpreter_agree_on_points_lines_and_wireframes(primitive, render, seed):
     require_gl()
     frame = random_frame(primitive, seed, render, 300)
     gpu, interp = api.backend("gpu").render(frame), api.backend("interp").render(frame)

@@ -95,7 +95,7 @@ def test_static_constants_are_folded_into_programs_and_are_no_parameters():
     assert isinstance(value, ir.Binary) and isinstance(value.right, ir.Const) and value.right.value == (2.5,)
 
 
-def test_texture_resource_path_is_relative_to_the_effect_folder():
+def test_texture_resource_is_kept_as_written_for_the_scene_to_find():
     effect = parse(
         'texture A < string ResourceName = "img/a.png"; >;\n'
         'texture B < string name = "b.png"; >;\n'
@@ -104,9 +104,7 @@ def test_texture_resource_path_is_relative_to_the_effect_folder():
         path=os.path.join("effects", "demo", "x.fx"),
     )
     t = effect.textures
-    assert t["A"].resource == os.path.join("effects", "demo", "img", "a.png")
-    assert t["B"].resource == os.path.join("effects", "demo", "b.png")
-    assert t["C"].resource == os.path.join("effects", "c.png")
+    assert (t["A"].resource, t["B"].resource, t["C"].resource) == ("img/a.png", "b.png", "../c.png")
     assert t["D"].resource is None and t["D"].function is None
 
 

@@ -77,7 +77,7 @@ def test_parse_file_dispatches_on_the_extension(tmp_path):
     path = tmp_path / "e.yaml"
     path.write_text(YAML)
     effect = parse_file(str(path))
-    assert effect.textures["Tex"].resource == str(tmp_path / "t.png")
+    assert effect.textures["Tex"].resource == "t.png"  # as written; the scene looks next to the file first
 
 
 def error(text: str) -> str:

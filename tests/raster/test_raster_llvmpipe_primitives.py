@@ -129,3 +129,71 @@ def test_the_comparison_can_fail(gl, kind, monkeypatch):
     monkeypatch.setattr(points if kind == "points" else lines, "snap_away", snap)
     ours, _, _ = per_primitive_images(pos, np.arange(pos.shape[0]), kind, (W, H), attr, sizes=sizes)
     assert (theirs != ours).any()
+
+
+def gl_wireframe_masks(ctx, clip_d3d: np.ndarray, cull_mode: int, first_vertex: bool) -> np.ndarray:
+    """(T, H, W) pixels llvmpipe covers for each triangle drawn alone with glPolygonMode(GL_LINE)."""
+    import moderngl
+
+    from test_raster_llvmpipe import FRAGMENT as WHITE
+    from test_raster_llvmpipe import VERTEX as PLAIN
+    from test_raster_llvmpipe import to_gl
+
+    prog = ctx.program(vertex_shader=PLAIN, fragment_shader=WHITE)
+    vbo = ctx.buffer(to_gl(clip_d3d).astype("f4").tobytes())
+    vao = ctx.vertex_array(prog, [(vbo, "4f", "pos")])
+    fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H), 4)])
+    fbo.use()
+    ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+    ctx.viewport = (0, 0, W, H)
+    if cull_mode == 1:
+        ctx.disable(moderngl.CULL_FACE)
+    else:  # D3D9 CCW culls what looks counter-clockwise: GL front = CW, cull back (and CW the other way)
+        ctx.enable(moderngl.CULL_FACE)
+        ctx.cull_face, ctx.front_face = "back", "cw" if cull_mode == 3 else "ccw"
+    ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION if first_vertex else moderngl.LAST_VERTEX_CONVENTION
+    ctx.wireframe = True
+    out = []
+    for t in range(clip_d3d.shape[0] // 3):
+        fbo.clear(0.0, 0.0, 0.0, 0.0)
+        vao.render(moderngl.TRIANGLES, vertices=3, first=3 * t)
+        out.append(np.frombuffer(fbo.read(components=4), np.uint8).reshape(H, W, 4)[:, :, 0] > 0)
+    ctx.wireframe = False
+    ctx.disable(moderngl.CULL_FACE)
+    ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
+    for obj in (vao, vbo, fbo, prog):
+        obj.release()
+    return np.array(out)
+
+
+@pytest.mark.parametrize(("cull_mode", "first_vertex"), [(1, False), (2, True), (3, False)])
+def test_wireframe_triangles_match_llvmpipe_pixel_for_pixel(gl, cull_mode, first_vertex):
+    # Triangles of every size, many crossing the screen edges and the depth planes: the edges clipping makes
+    # along a plane are not drawn, and culled triangles draw no edge.
+    from test_raster_llvmpipe import random_triangles
+
+    from ffpipe.ir.module import RenderState
+
+    pos = random_triangles(np.random.default_rng(20 + cull_mode), 300)
+    theirs = gl_wireframe_masks(gl, pos, cull_mode, first_vertex)
+    render = RenderState(cull_mode=cull_mode, fill_mode=2, flat_shading=first_vertex)
+    ours, _, _ = per_primitive_images(pos, np.arange(pos.shape[0]), "triangles", (W, H), render=render)
+    assert theirs.sum() > 2000
+    bad = np.nonzero((theirs != ours).any(axis=(1, 2)))[0]
+    assert bad.size == 0, f"{int((theirs != ours).sum())} pixels differ, in triangles {bad[:10].tolist()}"
+
+
+def test_the_wireframe_comparison_can_fail(gl, monkeypatch):
+    # Drawing the edges that run along a clip plane too (no edge flags) must differ on clipped triangles.
+    from test_raster_llvmpipe import random_triangles
+
+    import ffpipe.raster.wireframe as wireframe
+    from ffpipe.ir.module import RenderState
+
+    pos = random_triangles(np.random.default_rng(21), 300)
+    theirs = gl_wireframe_masks(gl, pos, 1, False)
+    real = wireframe.clip_polygons
+    monkeypatch.setattr(wireframe, "clip_polygons", lambda *args, edge_flags: real(*args, edge_flags=False))
+    ours, _, _ = per_primitive_images(pos, np.arange(pos.shape[0]), "triangles", (W, H),
+                                      render=RenderState(cull_mode=1, fill_mode=2))
+    assert (theirs != ours).any()

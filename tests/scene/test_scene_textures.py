@@ -8,7 +8,7 @@ import pytest
 from PIL import Image
 
 import ffpipe.back.numpy as numpy_backend
-from ffpipe.diagnostics import Source, UsageError
+from ffpipe.diagnostics import Diagnostics, EffectError, Source, UsageError
 from ffpipe.ir.module import Effect, Pass, SamplerBinding, SamplerState, TextureDecl
 from ffpipe.ir.nodes import INPUT, OUTPUT, Assign, Binary, Const, Construct, Program, Ref, Var
 from ffpipe.ir.types import FLOAT2, FLOAT4
@@ -121,11 +121,17 @@ def test_resource_is_found_next_to_the_effect_and_override_wins(tmp_path):
     assert bound["s0"].state.mip_filter == 0
 
 
-def test_unbound_texture_says_how_to_bind_it(tmp_path):
+def test_texture_without_an_image_reads_the_placeholder_and_says_how_to_bind_one(tmp_path):
     effect = _effect_with(tmp_path, TextureDecl("Detail"))
-    with pytest.raises(UsageError) as info:
-        resolve_textures(effect, _pass_reading("Detail"), {})
-    assert "'Detail'" in info.value.render() and "--texture Detail=FILE" in info.value.render()
+    diag = Diagnostics()
+    bound = resolve_textures(effect, _pass_reading("Detail"), {}, diagnostics=diag)
+    assert bound["s0"].image.levels[0].shape == (8, 8, 4)
+    assert diag.warnings == [
+        "ffpipe: warning: texture 'Detail' has no image: it names no file (ResourceName) and no texture shader "
+        "(function); it reads ffpipe's placeholder (an 8x8 magenta and black checker, white texel at the "
+        "top-left, green at the top-right); bind an image with --texture Detail=FILE"]
+    with pytest.raises(EffectError, match="texture 'Detail' has no image.*an error under --strict"):
+        resolve_textures(effect, _pass_reading("Detail"), {}, diagnostics=Diagnostics(strict=True))
 
 
 def test_sampler_without_texture_binds_nothing(tmp_path):

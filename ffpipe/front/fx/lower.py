@@ -3,7 +3,6 @@ samplers, techniques and passes with resolved states, and a Program for every `c
 
 from __future__ import annotations
 
-import os
 import re
 
 from ...diagnostics import Diagnostics, EffectError, Source, Span, suggest
@@ -201,7 +200,7 @@ class EffectLowerer:
         for key in RESOURCE_ANNOTATIONS:
             a = by_key.get(key)
             if a is not None and isinstance(a.value, str):
-                decl.resource = self._resource_path(a.value)
+                decl.resource = a.value  # as written: the scene searches for it (effect folder, -I, cwd)
                 break
         for key in ("width", "height"):
             a = by_key.get(key)
@@ -220,11 +219,6 @@ class EffectLowerer:
                 "the 'function' annotation names a function: string function = \"Fn\";", function.value_span
             )
         return decl, function.value, function.value_span
-
-    def _resource_path(self, value: str) -> str:
-        if os.path.isabs(value) or self.source.path.startswith("<"):
-            return value
-        return os.path.normpath(os.path.join(os.path.dirname(self.source.path), value))
 
     def _sampler(self, item: ast.GlobalDecl) -> None:
         if item.init is None:
