@@ -45,9 +45,11 @@ class Token:
         self.hide, self.notes, self.site, self.from_body = hide, notes, site, from_body
 
     def copy(self, **changes) -> Token:
-        fields = {name: getattr(self, name) for name in self.__slots__}
-        fields.update(changes)
-        return Token(**fields)
+        tok = Token(self.kind, self.text, self.source, self.line, self.col, self.space, self.hide, self.notes,
+                    self.site, self.from_body)
+        for name, value in changes.items():
+            setattr(tok, name, value)
+        return tok
 
     def span(self) -> Span:
         """Where a message about this token points: its spelling, or for body text the macro's use."""
@@ -148,7 +150,7 @@ def lex_file(source: Source, text: str | None = None) -> tuple[list[LogicalLine]
                 pos, space = end + 2, True
                 continue
             else:
-                line, col = _where(starts, first, pos)
+                line, col = (first + 1, pos + 1) if len(starts) == 1 else _where(starts, first, pos)
                 tokens.append(Token(kind, m.group(), source, line, col, space))
                 space = False
             pos = m.end()

@@ -9,7 +9,7 @@ produce at most `MAX_EXPANSION_TOKENS` tokens: a macro bomb is a located error, 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ...diagnostics import EffectError, Span
 from .lexer import Token, single_token_kind, spell
@@ -26,13 +26,14 @@ class Macro:
     variadic: bool
     body: list[Token]
     where: Span  # the name in the #define (or the command line)
+    note: str = field(init=False, repr=False)  # what a message about its expansion adds
+
+    def __post_init__(self) -> None:
+        self.note = f"in expansion of macro '{self.name}', defined at {self.defined_at}"
 
     @property
     def defined_at(self) -> str:
         return f"{self.where.path}:{self.where.line}" if self.where.line > 0 else self.where.path
-
-    def note(self) -> str:
-        return f"in expansion of macro '{self.name}', defined at {self.defined_at}"
 
     def same_as(self, other: Macro) -> bool:
         """C's rule for an allowed redefinition: same parameters, same body tokens and spacing."""
@@ -176,11 +177,11 @@ class Expander:
                     rparen: Token | None) -> list[Token]:
         """The body of `macro` with its parameters replaced (C's "subst"), every token marked as expanded."""
         site = _site(name, rparen)
-        notes = (macro.note(), *name.notes)
+        notes = (macro.note, *name.notes)
         params = macro.params or []
 
         def mark(tok: Token, from_body: bool, space: bool | None = None) -> Token:
-            return tok.copy(hide=tok.hide | hide, notes=(macro.note(), *tok.notes) if not from_body else notes,
+            return tok.copy(hide=tok.hide | hide, notes=(macro.note, *tok.notes) if not from_body else notes,
                             site=site, from_body=from_body or tok.from_body,
                             space=tok.space if space is None else space)
 

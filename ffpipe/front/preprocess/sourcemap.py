@@ -26,9 +26,12 @@ MAX_BLANK_RUN = 8
 @dataclass(frozen=True)
 class Piece:
     col: int  # 1-based output column
-    length: int
-    span: Span  # what the text stands for
-    linear: bool  # spelled in a file: columns inside the piece map one to one
+    token: Token  # what the text stands for: its span, or for text from a macro body the macro's use
+
+    @property
+    def linear(self) -> bool:
+        """Spelled in a file: columns inside the piece map one to one."""
+        return not self.token.from_body
 
 
 @dataclass
@@ -53,7 +56,7 @@ class Preprocessed:
             k = bisect.bisect_right([p.col for p in pieces], col) - 1
             if k >= 0:
                 piece = pieces[k]
-                s = piece.span
+                s = piece.token.span()
                 if piece.linear:
                     return Span(s.source, s.line, s.col + col - piece.col, length, s.notes)
                 return s
@@ -122,8 +125,7 @@ class OutputBuilder:
         if tok.site is not None or col != tok.col:
             self._aligned = False
         if not self._aligned:
-            span = tok.span()
-            self.pieces.setdefault(len(self.lines) - 1, []).append(Piece(col, len(tok.text), span, not tok.from_body))
+            self.pieces.setdefault(len(self.lines) - 1, []).append(Piece(col, tok))
         self.lines[-1] = cur + tok.text
 
     def result(self, sources: list[Source]) -> Preprocessed:
