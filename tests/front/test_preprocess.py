@@ -201,6 +201,17 @@ def test_macro_bomb_is_a_located_error_not_a_hang():
                        "tokens\n    L20\n    ^~~")
 
 
+def test_many_large_expansions_stop_at_the_total_limit(monkeypatch):
+    from ffpipe.front.preprocess import macros
+
+    monkeypatch.setattr(macros, "MAX_TOTAL_TOKENS", 10_000)
+    # One use of L10 makes 2 * (2**11 - 1) = 4094 tokens on the way (each of the 2047 expansions gives 2),
+    # under the limit per use; the third use brings the total to 12282, over 10000.
+    text = "#define L0 x x\n" + "".join(f"#define L{k} L{k - 1} L{k - 1}\n" for k in range(1, 11)) + "L10\n" * 5
+    assert failure(text).splitlines()[0] == (
+        "t.fx:14:1: error: macro expansions too large: together they give more than 10000 tokens")
+
+
 def test_bad_definitions():
     assert failure("#define\n").splitlines()[0] == "t.fx:1:1: error: #define needs a macro name"
     assert failure("#define defined 1\n").splitlines()[0] == (

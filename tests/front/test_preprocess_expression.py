@@ -83,3 +83,15 @@ def test_an_empty_expression():
     with pytest.raises(EffectError) as info:
         value("", )
     assert info.value.render().splitlines()[0] == "t.fx:1:1: error: #if needs an expression"
+
+
+@pytest.mark.parametrize("expression", ["(" * 5000 + "1" + ")" * 5000, "- " * 5000 + "1",
+                                        "1 ? " * 5000 + "1" + " : 1" * 5000])
+def test_deep_nesting_is_an_error_not_a_crash(expression):
+    with pytest.raises(EffectError, match="#if expression nested more than 200 deep"):
+        value(expression)
+
+
+def test_nesting_within_the_limit_is_fine():
+    # 150 parentheses around 2, times 3 negated 151 times (an odd count): 2 * -3.
+    assert value("(" * 150 + "2" + ")" * 150 + " * " + "- " * 151 + "3") == -6

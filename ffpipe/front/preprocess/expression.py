@@ -16,6 +16,7 @@ _BINARY = {
     "||": 1, "&&": 2, "|": 3, "^": 4, "&": 5, "==": 6, "!=": 6, "<": 7, ">": 7, "<=": 7, ">=": 7,
     "<<": 8, ">>": 8, "+": 9, "-": 9, "*": 10, "/": 10, "%": 10,
 }
+MAX_NESTING = 200  # parentheses, unary operators and ?: inside each other
 _INTEGER = re.compile(r"(0[xX][0-9A-Fa-f]+|[0-9]+)([uU]?[lL]{0,2}|[lL]{0,2}[uU]?)")
 
 
@@ -69,6 +70,19 @@ class _Parser:
         self.tokens = tokens
         self.i = 0
         self.directive = directive
+        self.depth = 0
+
+    def nested(self, what, live: bool) -> int:
+        """`what(live)` one level deeper; deeper than MAX_NESTING is an error, not a RecursionError."""
+        self.depth += 1
+        try:
+            if self.depth > MAX_NESTING:
+                tok = self.peek()
+                raise EffectError(f"#if expression nested more than {MAX_NESTING} deep",
+                                  tok.span() if tok is not None else self.directive)
+            return what(live)
+        finally:
+            self.depth -= 1
 
     def peek(self) -> Token | None:
         return self.tokens[self.i] if self.i < len(self.tokens) else None
@@ -94,9 +108,9 @@ class _Parser:
         if tok is None or tok.text != "?":
             return cond
         self.i += 1
-        yes = self.expression(live and cond != 0)
+        yes = self.nested(self.expression, live and cond != 0)
         self.expect(":", tok)
-        no = self.expression(live and cond == 0)
+        no = self.nested(self.expression, live and cond == 0)
         return yes if cond != 0 else no
 
     def binary(self, min_prec: int, live: bool) -> int:
@@ -121,10 +135,10 @@ class _Parser:
     def unary(self, live: bool) -> int:
         tok = self.take()
         if tok.text in ("+", "-", "~", "!") and tok.kind == "punct":
-            value = self.unary(live)
+            value = self.nested(self.unary, live)
             return {"+": value, "-": _wrap(-value), "~": ~value, "!": int(value == 0)}[tok.text]
         if tok.text == "(":
-            value = self.expression(live)
+            value = self.nested(self.expression, live)
             self.expect(")", tok)
             return value
         if tok.kind == "num":

@@ -3,7 +3,8 @@ arguments expanded before substitution, and hide sets, so that a macro is never 
 
 Every token an expansion produces records the outermost use it came from and the chain of macros it went
 through, so that a message about it points at the use with "in expansion of macro ..." notes. One use may
-produce at most `MAX_EXPANSION_TOKENS` tokens: a macro bomb is a located error, not a hang.
+produce at most `MAX_EXPANSION_TOKENS` tokens, and all uses together `MAX_TOTAL_TOKENS`: a macro bomb is a
+located error, not a hang.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from ...diagnostics import EffectError, Span
 from .lexer import Token, single_token_kind, spell
 
 MAX_EXPANSION_TOKENS = 100_000
+MAX_TOTAL_TOKENS = 1_000_000
 MAX_ARGUMENT_NESTING = 200
 VA_ARGS = "__VA_ARGS__"
 
@@ -94,6 +96,7 @@ class Expander:
     def __init__(self, macros: dict[str, Macro]):
         self.macros = macros
         self._produced = 0
+        self._total = 0  # tokens produced by every expansion so far
         self._nesting = 0
         self._use = ""  # the outermost macro being expanded, for the size limit's message
 
@@ -128,6 +131,10 @@ class Expander:
                 args, rparen = self._arguments(macro, tok, stack, more)
                 result = self._substitute(macro, tok, args, (tok.hide & rparen.hide) | {macro.name}, rparen)
             self._produced += len(result)
+            self._total += len(result)
+            if self._total > MAX_TOTAL_TOKENS:
+                raise EffectError(f"macro expansions too large: together they give more than {MAX_TOTAL_TOKENS} "
+                                  "tokens", _site(tok, None))
             if self._produced > MAX_EXPANSION_TOKENS:
                 raise EffectError(f"macro expansion too large: this use of '{self._use}' gives more than "
                                   f"{MAX_EXPANSION_TOKENS} tokens", _site(tok, None))
