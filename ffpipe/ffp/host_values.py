@@ -26,18 +26,21 @@ Lookup = Callable[[ParamRef | str], np.ndarray]
 @dataclass(frozen=True)
 class MatrixProduct:
     """factors[0] * factors[1] * ... (row-vector order); `normal_matrix`: the inverse-transpose of the upper
-    3x3 of the product instead (the pseudo-inverse when the product is singular, so the value stays finite)."""
+    3x3 of the product instead, `inverse_transpose`: of the whole 4x4 (the pseudo-inverse when the matrix is
+    singular, so the value stays finite)."""
 
     factors: tuple[MatrixFactor, ...]
     normal_matrix: bool = False
+    inverse_transpose: bool = False
 
 
 @dataclass(frozen=True)
 class TransformedVector:
-    """(vector.xyz, w) * matrix, as float3; `normalize`: scaled to length 1 (a zero vector stays zero)."""
+    """(vector.xyz, w) * matrix, as float3; with `w` None, the four components as given, as float4 (a
+    plane). `normalize`: scaled to length 1 (a zero vector stays zero)."""
 
     vector: tuple[float, ...] | ParamRef
-    w: float
+    w: float | None
     matrix: MatrixProduct
     normalize: bool = False
 
@@ -51,19 +54,24 @@ def _matrix(factor: MatrixFactor, lookup: Lookup) -> np.ndarray:
 
 
 def evaluate_host_value(value: HostValue, lookup: Lookup) -> np.ndarray:
-    """The value as float32: a 4x4 (or 3x3 normal matrix) or a float3."""
+    """The value as float32: a 4x4 (or 3x3 normal matrix), a float3 or a float4."""
     if isinstance(value, MatrixProduct):
         product = np.eye(4)
         for factor in value.factors:
             product = product @ _matrix(factor, lookup)
         if value.normal_matrix:
             return np.linalg.pinv(product[:3, :3]).T.astype(np.float32)
+        if value.inverse_transpose:
+            return np.linalg.pinv(product).T.astype(np.float32)
         return product.astype(np.float32)
     raw = value.vector if isinstance(value.vector, tuple) else lookup(value.vector)
-    xyz = np.zeros(3)
-    flat = np.asarray(raw, dtype=np.float64).reshape(-1)[:3]
-    xyz[: flat.size] = flat
-    out = (np.append(xyz, value.w) @ evaluate_host_value(value.matrix, lookup).astype(np.float64))[:3]
+    width = 4 if value.w is None else 3
+    vector = np.zeros(4)
+    flat = np.asarray(raw, dtype=np.float64).reshape(-1)[:width]
+    vector[: flat.size] = flat
+    if value.w is not None:
+        vector[3] = value.w
+    out = (vector @ evaluate_host_value(value.matrix, lookup).astype(np.float64))[:width]
     if value.normalize:
         length = float(np.linalg.norm(out))
         out = out / length if length > 0.0 else np.zeros(3)

@@ -17,6 +17,7 @@ from .render import lower_render_state
 from .samplers import STAGE_SAMPLER, SamplerResolver
 from .states import MAX_STAGES
 from .texcoord import CoordSet, coord_set, has_matrix, matrix_is_identity, transform_count, ttff_span
+from .vertex.clip_planes import with_clip_distances
 from .vertex.program import build_fixed_vertex
 
 FFP_FRAGMENT = "ffp_fragment"
@@ -100,6 +101,7 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: De
         vertex, coord_semantic = build_fixed_vertex(states, coords, specular, constants)
     else:
         _warn_vertex_shader_states(states, stages)
+        vertex = with_clip_distances(states, vertex, constants)
 
         def coord_semantic(st: Stage) -> str:
             return f"TEXCOORD{st.coord_index}"

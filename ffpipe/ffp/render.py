@@ -27,4 +27,15 @@ def lower_render_state(states: PassStates) -> RenderState:
         blend_op=states.integer("BlendOp"),
         blend_factor=tuple(blend_factor),  # type: ignore[arg-type]
         color_write=states.integer("ColorWriteEnable") & 0xF,
+        point_size=_number(states, "PointSize"),
+        point_size_min=_number(states, "PointSize_Min"),
+        point_size_max=_number(states, "PointSize_Max"),
+        point_sprite=states.boolean("PointSpriteEnable"),
+        flat_shading=states.integer("ShadeMode") == ENUMS["SHADE"]["FLAT"],
     )
+
+
+def _number(states: PassStates, name: str) -> float:
+    """A float state the rasterizer needs as a number (a parameter reads its initializer)."""
+    value = states.number_or_ref(name)
+    return float(states.parameter_value(value, name)[0]) if isinstance(value, ParamRef) else value

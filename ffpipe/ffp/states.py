@@ -376,9 +376,6 @@ _IGNORED = [
     *_ignored_family(["CCW_StencilFail", "CCW_StencilZFail", "CCW_StencilPass", "CCW_StencilFunc"],
                      enabled_by="TwoSidedStencilMode"),
     IgnoredState("FillMode", (ENUMS["FILL"]["SOLID"],), note="triangles are filled"),
-    # D3D9 drivers shade PHONG as GOURAUD.
-    IgnoredState("ShadeMode", (ENUMS["SHADE"]["GOURAUD"], ENUMS["SHADE"]["PHONG"]),
-                 note="colours are interpolated (Gouraud)"),
     IgnoredState("DitherEnable", (0,), note="an 8-bit-per-channel target is written without dithering"),
     IgnoredState("LastPixel", (1,), note="lines end where the rasterizer's rule ends them"),
     *_ignored_family([f"Wrap{n}" for n in range(16)], harmless=(0,),
@@ -399,14 +396,6 @@ _IGNORED = [
     IgnoredState("MaxAnisotropy", (1,)),
     IgnoredState("ElementIndex", (0,), note="there is one element per texture"),
     IgnoredState("DMapOffset", (0,), note="there are no displacement maps"),
-    IgnoredState("VertexBlend", (0,), fixed_vertex_only=True, note="vertices are not blended"),
-    IgnoredState("IndexedVertexBlendEnable", (0,), fixed_vertex_only=True, note="vertices are not blended"),
-    IgnoredState("TweenFactor", fixed_vertex_only=True, enabled_by="VertexBlend"),
-    IgnoredState("ClipPlaneEnable", (0,), note="there are no user clip planes"),
-    IgnoredState("ClipPlane", enabled_by="ClipPlaneEnable"),
-    *_ignored_family(["PointSize", "PointSize_Min", "PointSize_Max", "PointScaleEnable", "PointScale_A",
-                      "PointScale_B", "PointScale_C", "PointSpriteEnable"], harmless=(),
-                     note="ffpipe draws triangles"),
     *_ignored_family([f"{stage}ShaderConstant{suffix}" for stage in ("Vertex", "Pixel")
                       for suffix in ("", "F", "I", "B", "1", "2", "3", "4")],
                      note="only assembly shaders (asm { ... }) read them, and then they are emulated; HLSL "

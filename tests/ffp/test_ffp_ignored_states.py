@@ -26,7 +26,6 @@ def warnings_for(states: dict[str, object], vertex: object = None, **kw) -> list
     ("StencilEnable", True, False),
     ("FillMode", "WIREFRAME", "SOLID"),
     ("FillMode", "POINT", "SOLID"),
-    ("ShadeMode", "FLAT", "GOURAUD"),
     ("DitherEnable", True, False),
     ("MultiSampleAntialias", True, False),
     ("SRGBTexture[0]", True, False),
@@ -52,8 +51,16 @@ def test_separate_alpha_blend_states_warn_only_when_separate_alpha_blending_is_o
     assert [w.split(": warning: ")[1].split(" is ")[0] for w in warned] == ["SeparateAlphaBlendEnable", state]
 
 
-def test_phong_shading_is_gouraud_in_d3d9_so_it_is_harmless() -> None:
-    assert not any("not emulated" in w for w in warnings_for({"ShadeMode": "PHONG"}))
+def test_flat_shading_and_the_point_states_reach_the_render_state() -> None:
+    _, p, diags = lower({**BASE, "ShadeMode": "FLAT", "PointSize": 4.0, "PointSize_Min": 2.0,
+                         "PointSize_Max": 8.0, "PointSpriteEnable": True}, vertex=None)
+    r = p.render
+    assert (r.flat_shading, r.point_size, r.point_size_min, r.point_size_max, r.point_sprite) == \
+        (True, 4.0, 2.0, 8.0, True)
+    assert not any("not emulated" in w for w in diags.warnings)
+    # D3D9 drivers shade PHONG as GOURAUD.
+    _, p, _ = lower({**BASE, "ShadeMode": "PHONG"}, vertex=None)
+    assert not p.render.flat_shading
 
 
 def test_states_left_at_their_defaults_do_not_warn() -> None:
@@ -147,6 +154,7 @@ LIGHT = {"LightEnable[0]": True}
 POINT = {**LIGHT, "LightType[0]": "POINT", "LightAttenuation0[0]": 1.0}
 SPOT = {**POINT, "LightType[0]": "SPOT", "LightTheta[0]": 0.5, "LightPhi[0]": 1.0}
 SPECULAR = {**LIGHT, "SpecularEnable": True}
+SCALE = {"PointScaleEnable": True}
 TWO_SIDED = {"TwoSidedStencilMode": True}
 SWEEP.update({
     "LastPixel": (False, {}), "StencilFail": ("ZERO", STENCIL_ON), "StencilZFail": ("INCR", STENCIL_ON),
@@ -158,8 +166,8 @@ SWEEP.update({
     "SpecularMaterialSource": ("MATERIAL", SPECULAR), "AmbientMaterialSource": ("COLOR1", {}),
     "EmissiveMaterialSource": ("COLOR2", {}), "VertexBlend": ("2WEIGHTS", {}), "ClipPlaneEnable": (1, {}),
     "PointSize": (4.0, {}), "PointSize_Min": (2.0, {}), "PointSpriteEnable": (True, {}),
-    "PointScaleEnable": (True, {}), "PointScale_A": (0.5, {}), "PointScale_B": (0.5, {}),
-    "PointScale_C": (0.5, {}), "MultiSampleMask": (1, {}), "PatchEdgeStyle": ("CONTINUOUS", {}),
+    "PointScaleEnable": (True, {}), "PointScale_A": (0.5, SCALE), "PointScale_B": (0.5, SCALE),
+    "PointScale_C": (0.5, SCALE), "MultiSampleMask": (1, {}), "PatchEdgeStyle": ("CONTINUOUS", {}),
     "PointSize_Max": (8.0, {}), "IndexedVertexBlendEnable": (True, {}),
     "TweenFactor": (0.5, {"VertexBlend": "TWEENING"}), "PositionDegree": ("LINEAR", {}),
     "NormalDegree": ("QUADRATIC", {}), "ScissorTestEnable": (True, {}), "SlopeScaleDepthBias": (0.5, {}),

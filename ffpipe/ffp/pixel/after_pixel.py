@@ -25,7 +25,8 @@ CMP = ENUMS["CMP"]
 _FAIL = {CMP["LESS"]: ">=", CMP["EQUAL"]: "!=", CMP["LESSEQUAL"]: ">", CMP["GREATER"]: "<=",
          CMP["NOTEQUAL"]: "==", CMP["GREATEREQUAL"]: "<"}
 
-MARKER = "ffp after the pixel shader: fog and alpha test"
+MARKER = "ffp after the pixel shader: clip planes, fog and alpha test"
+CLIP_DISTANCE_STEM = "CLIPDISTANCE"
 # `compile ps_2_0 main()`, or an assembly block's version: `asm { ps_3_0 ...` (`ps.1.1` spelled with dots).
 _PROFILE = re.compile(r"(?:compile\s+|asm\s*\{(?:\s|//[^\n]*|;[^\n]*)*)([A-Za-z0-9_.]+)", re.IGNORECASE)
 
@@ -56,6 +57,14 @@ def emit_fog(states: PassStates, f: ProgramBuilder, vertex_outputs: dict[str, Ty
     target = color()
     rgb = b.add(b.mul(b.swz(b.ref(target), "xyz"), b.ref(fog)), b.mul(fog_color, b.sub(1.0, b.ref(fog))))
     f.emit(Assign(target, rgb, (0, 1, 2), span=span))
+
+
+def emit_clip_discard(f: ProgramBuilder, vertex_outputs: dict[str, Type]) -> None:
+    """Discard the pixel where an interpolated user clip distance (CLIPDISTANCEi) is negative."""
+    for semantic, type_ in sorted(vertex_outputs.items()):
+        if semantic.startswith(CLIP_DISTANCE_STEM):
+            f.emit(Comment(f"user clip plane {semantic[len(CLIP_DISTANCE_STEM):]}: discard where the distance < 0"))
+            f.emit(Discard(b.binary("<", b.comp(b.ref(f.input(semantic, type_)), 0), 0.0)))
 
 
 def emit_alpha_test(states: PassStates, f: ProgramBuilder, alpha: Callable[[], Expr]) -> None:
@@ -103,11 +112,13 @@ def extend_pixel_shader(states: PassStates, program: Program, constants: dict[st
     appended after its own statements (the program may be shared by other passes, so it is not changed)."""
     fog = states.boolean("FogEnable") and fog_applies(program)
     test = states.boolean("AlphaTestEnable")
+    clip = any(s.startswith(CLIP_DISTANCE_STEM) for s in vertex_outputs)
     out = program.output("COLOR0")
-    if not (fog or test) or out is None or out.type != FLOAT4:
+    if not (fog or test or clip) or out is None or out.type != FLOAT4:
         return program
     f = ProgramBuilder.extending(program, constants)
     f.emit(Comment(MARKER, states.first_span([("FogEnable", None), ("AlphaTestEnable", None)])))
+    emit_clip_discard(f, vertex_outputs)
     if fog:
         emit_fog(states, f, vertex_outputs, lambda: out)
     if test:

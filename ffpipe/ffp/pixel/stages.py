@@ -21,7 +21,7 @@ from ..samplers import STAGE_SAMPLER
 from ..states import TA_ALPHAREPLICATE, TA_COMPLEMENT, TA_SOURCE_MASK, enum_name
 from ..texcoord import divisor_component, transform_count, ttff_span
 from . import ops
-from .after_pixel import emit_alpha_test, emit_fog
+from .after_pixel import emit_alpha_test, emit_clip_discard, emit_fog
 from .chain import TA, Stage
 
 
@@ -340,6 +340,7 @@ def lower_fragment(states: PassStates, stages: list[Stage], constants: dict[str,
     lowering = StageLowering(states, stages, builder, coord_semantic, vertex_outputs)
     lowering.run()
     lowering.finish()
+    emit_clip_discard(builder, vertex_outputs)
     program = builder.finish()
     program.span = states.pass_.span
     return program

@@ -27,14 +27,14 @@ def emit_vertex_fog(fv: FixedVertex, clip: Expr, specular: Expr | None) -> None:
     st, v = fv.states, fv.v
     span = st.first_span([("FogTableMode", None), ("FogVertexMode", None), ("FogEnable", None)])
     mode = fog_mode(st)
-    if mode is None:
+    if mode is None or (mode[0] == "vertex" and fv.pretransformed):
         assert specular is not None
-        v.emit(Comment("fog factor: FogTableMode and FogVertexMode NONE, the specular alpha", span))
+        v.emit(Comment("fog factor: the specular alpha (no fog mode, or pre-transformed vertices)", span))
         v.emit(Assign(v.output("FOG0", FLOAT), b.sat(b.swz(specular, "w")), span=span))
         return
     kind, value = mode
     if kind == "table":
-        ortho = fv.transforms.is_orthogonal()
+        ortho = False if fv.pretransformed else fv.transforms.is_orthogonal()
         if ortho is None:
             st.diagnostics.warn("table fog: ProjectionTransform names a parameter without an initializer, so "
                                 "ffpipe cannot tell whether it is orthogonal; it fogs by w (perspective)",

@@ -53,7 +53,11 @@ def emit_texcoord(fv: FixedVertex, cs: CoordSet) -> None:
     st, v = fv.states, fv.v
     n = cs.index
     span = st.span("TexCoordIndex", n)
-    if cs.texgen:
+    if cs.texgen and fv.pretransformed:
+        st.diagnostics.warn(f"TexCoordIndex[{n}] generates coordinates from camera space, which pre-transformed "
+                            f"vertices do not have; ffpipe passes TEXCOORD{cs.coord_index} on", span)
+        coord, width = b.ref(v.input(f"TEXCOORD{cs.coord_index}", FLOAT2)), 2
+    elif cs.texgen:
         if cs.texgen not in TCI.values():
             raise EffectError(f"TexCoordIndex[{n}] has unknown generation flags {cs.texgen:#x}", span)
         v.emit(Comment(f"stage {n}: TexCoordIndex = {enum_name('TSS_TCI', cs.texgen)}", span))
