@@ -134,7 +134,6 @@ def test_the_comparison_can_fail(gl, kind, monkeypatch):
 def gl_wireframe_masks(ctx, clip_d3d: np.ndarray, cull_mode: int, first_vertex: bool) -> np.ndarray:
     """(T, H, W) pixels llvmpipe covers for each triangle drawn alone with glPolygonMode(GL_LINE)."""
     import moderngl
-
     from test_raster_llvmpipe import FRAGMENT as WHITE
     from test_raster_llvmpipe import VERTEX as PLAIN
     from test_raster_llvmpipe import to_gl
