@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from asm_kit import echo, lower, ps, run, texel
 
+from ffpipe.ffp.states import ENUMS
 from ffpipe.ir.nodes import Sample
 
 # A bump texel: du = (255 r - 128) / 127 = 63/127, dv = (64 - 128) / 127 = -64/127; blue 0.5 for texbeml.
@@ -26,6 +27,17 @@ def close(got, want) -> None:
 def test_tex_samples_stage_n_at_texture_coordinate_set_n():
     got = ps("tex t0\nmov r0, t0", inputs={"TEXCOORD0": (0.25, 0.75, 0, 1)}, samplers={0: echo})
     close(got, (0.25, 0.75, 0, 1))
+
+
+@pytest.mark.parametrize(("flags", "want"), [
+    ("Count3 | Projected", (0.5, 0.25)),  # divided by z = 2: (1/2, 0.5/2)
+    ("Projected", (0.25, 0.125)),  # no count: by the last component, w = 4
+])
+def test_tex_divides_by_the_component_a_projected_stage_names(flags, want):
+    value = sum(ENUMS["TTFF"][word.strip().upper()] for word in flags.split("|"))
+    got = ps("tex t0\nmov r0, t0", inputs={"TEXCOORD0": (1, 0.5, 2, 4)}, samplers={0: echo},
+             states={"TextureTransformFlags[0]": value})
+    close(got, (*want, 0, 1))
 
 
 def test_texcoord_is_the_saturated_coordinate_with_w_one():

@@ -176,7 +176,7 @@ def _crs(c: Lowering) -> Expr:
 
 def _tex(c: Lowering) -> Expr:
     n = c.dest_number
-    return c.sample(n, b.swz(c.texcoord(n), "xy"))
+    return c.sample(n, *c.stage_coordinate(n))
 
 
 def _texcoord(c: Lowering) -> Expr:

@@ -23,6 +23,7 @@ from ...ffp.pixel.stages import bump_offset, bump_uniforms
 from ...ffp.program_builder import ProgramBuilder, UniformValue
 from ...ffp.read import PassStates
 from ...ffp.samplers import STAGE_SAMPLER
+from ...ffp.texcoord import coord_set, divisor_component, transform_count
 from ...ir.nodes import (
     FRAGMENT,
     VERTEX,
@@ -436,6 +437,16 @@ class Lowering:
     def texcoord(self, n: int) -> Expr:
         """Texture coordinate set n (the TEXCOORDn input) as float4."""
         return b.ref(self.f.input(f"TEXCOORD{n}", FLOAT4))
+
+    def stage_coordinate(self, n: int) -> tuple[Expr, str]:
+        """What ps_1_1 .. ps_1_3's `tex t<n>` samples with: coordinate set n, divided by the component
+        TextureTransformFlags[n] = COUNTm | PROJECTED names (the last one, w, without a count)."""
+        coord = self.texcoord(n)
+        cs = coord_set(self.states, n)
+        if not cs.projected:
+            return b.swz(coord, "xy"), "plain"
+        k = divisor_component(transform_count(self.states, cs), 4)
+        return b.float4(b.swz(coord, "xy"), 0.0, b.comp(coord, k)), "proj"
 
     def constant(self, n: int, span: Span) -> Expr:
         value = self.constant_value(n, span)
