@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from ...diagnostics import Span
 from ...ir.module import PassShader
-from ...ir.nodes import VERTEX, Program
+from ...ir.nodes import Program
 from .assemble import Shader, assemble
 from .constants import state_stem
 from .lower import lower_shader
@@ -42,8 +42,3 @@ class AsmShader(PassShader):
 def assemble_block(text: str, locate: Locate, span: Span, stage: str, name: str) -> AsmShader:
     """Parse and check the text of one `asm { ... }` block (at `span`) as a `stage` shader named `name`."""
     return AsmShader(assemble(text, locate, span, stage, name))
-
-
-def stage_of_state(state: str) -> str:
-    """VertexShader -> vertex, PixelShader -> fragment."""
-    return VERTEX if state == "VertexShader" else "fragment"

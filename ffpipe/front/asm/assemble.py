@@ -135,8 +135,8 @@ class _Checker:
     def operand_count(self, ins: Instruction, op: OpDef) -> None:
         want = op.operand_count(self.family)
         compared = ins.opcode in ("if", "break", "setp") and ins.modifiers and ins.modifiers[0] in COMPARISONS
-        if compared and "comparison" in op.extra:
-            want = op.extra["comparison"]
+        if compared and op.compared is not None:
+            want = op.compared
         if len(ins.operands) != want:
             raise self.fail(f"'{ins.text}' takes {want} operand{'s' if want != 1 else ''}, "
                             f"got {len(ins.operands)}", ins.span)
@@ -160,7 +160,7 @@ class _Checker:
 
     # ---- registers
 
-    def register(self, reg: Register, role: str) -> None:
+    def register(self, reg: Register) -> None:
         count = self.profile.registers.get(reg.kind)
         name = spelled(reg.kind, reg.number)
         if count is None:
@@ -186,7 +186,7 @@ class _Checker:
                     raise self.fail(f"a register address is a0.x{'' if self.family == 'vs_1' else ' (.y, .z, .w)'} "
                                     f"or aL, not '{spelled(term.kind, term.number)}"
                                     f"{'.' + comp if comp else ''}'", term.span)
-                self.register(term, "address")
+                self.register(term)
 
     def swizzle(self, op: Operand, dest: bool) -> None:
         if op.swizzle is None:
@@ -207,7 +207,7 @@ class _Checker:
             raise self.fail(f"the destination of '{ins.opcode}' must be a register", operand.span)
         if operand.negate or operand.complement or operand.invert or operand.modifiers:
             raise self.fail("a destination takes no source modifiers", operand.span)
-        self.register(reg, "destination")
+        self.register(reg)
         if reg.kind not in WRITABLE:
             raise self.fail(f"'{spelled(reg.kind, reg.number)}' cannot be written", reg.span)
         if reg.kind == "t" and self.family not in ("ps_1_1", "ps_1_2"):
@@ -235,7 +235,7 @@ class _Checker:
         if operand.register is None:
             raise self.fail(f"'{ins.opcode}' takes registers, not numbers", operand.span)
         reg = operand.register
-        self.register(reg, "source")
+        self.register(reg)
         if reg.kind in OUTPUTS:
             raise self.fail(f"'{spelled(reg.kind, reg.number)}' is an output and cannot be read", reg.span)
         if reg.kind == "a" and ins.opcode not in ("mova",):
@@ -325,7 +325,7 @@ def _flow_operands(check: _Checker, ins: Instruction) -> None:
         reg = operand.register
         if reg.kind == "l":
             continue
-        check.register(reg, "source")
+        check.register(reg)
         check.swizzle(operand, False)
 
 
@@ -334,7 +334,7 @@ def _declare(shader: Shader, ins: Instruction) -> None:
     reg = operand.register
     if reg is None:
         raise EffectError("dcl declares a register", operand.span)
-    _Checker(shader.profile).register(reg, "declaration")
+    _Checker(shader.profile).register(reg)
     key = (reg.kind, reg.number)
     usage = ins.modifiers[0] if ins.modifiers else None
     if reg.kind == "s":
@@ -366,7 +366,7 @@ def _define(shader: Shader, ins: Instruction) -> None:
     kind = {"def": "c", "defi": "i", "defb": "b"}[ins.opcode]
     if reg is None or reg.kind != kind or reg.number is None or reg.relative:
         raise EffectError(f"{ins.opcode} defines a {NAMES[kind]} ({kind}0, {kind}1, ...)", target.span)
-    _Checker(shader.profile).register(reg, "definition")
+    _Checker(shader.profile).register(reg)
     shader.def_spans[(kind, reg.number)] = ins.span
     if kind == "b":
         (value,) = values

@@ -12,7 +12,7 @@ texture reads that need stage data, or flow control, which `lower.py` handles by
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from ...ffp import build as b
@@ -32,8 +32,10 @@ ARITH, TEX, DECL, DEF, FLOWCTL, PHASE, NOP = "arith", "tex", "decl", "def", "flo
 @dataclass(frozen=True)
 class OpDef:
     """One instruction. `operands` counts every operand (destination first); a mapping gives the count per
-    model family. `dest`: the first operand is written. `mask`: the components a destination may have
-    (and gets when written without a mask). `formula`: what an arithmetic or texture instruction computes."""
+    model family, and `compared` the count with a comparison suffix (`if_gt a, b`, `break_ge a, b`). `dest`:
+    the first operand is written. `mask`: the components a destination may have (and gets when written
+    without a mask). `formula`: what an arithmetic or texture instruction computes. `refused`: why ffpipe
+    does not run it."""
 
     name: str
     operands: int | Mapping[str, int]
@@ -42,9 +44,8 @@ class OpDef:
     kind: str = ARITH
     dest: bool = True
     mask: str = "xyzw"
-    note: str = ""
     refused: str | None = None
-    extra: dict = field(default_factory=dict)
+    compared: int | None = None
 
     def operand_count(self, family: str) -> int:
         if isinstance(self.operands, int):
@@ -369,14 +370,14 @@ INSTRUCTIONS: dict[str, OpDef] = _ops(
           refused="texldd (explicit gradients) is not supported"),
     OpDef("phase", 0, frozenset({"ps_1_4"}), kind=PHASE, dest=False),
     # Flow control: structured, unrolled or lowered to IR if/else by lower.py.
-    OpDef("if", 1, FLOW, kind=FLOWCTL, dest=False, extra={"comparison": 2}),
+    OpDef("if", 1, FLOW, kind=FLOWCTL, dest=False, compared=2),
     OpDef("else", 0, FLOW, kind=FLOWCTL, dest=False),
     OpDef("endif", 0, FLOW, kind=FLOWCTL, dest=False),
     OpDef("rep", 1, FLOW, kind=FLOWCTL, dest=False),
     OpDef("endrep", 0, FLOW, kind=FLOWCTL, dest=False),
     OpDef("loop", 2, FLOW, kind=FLOWCTL, dest=False),
     OpDef("endloop", 0, FLOW, kind=FLOWCTL, dest=False),
-    OpDef("break", 0, DYNAMIC, kind=FLOWCTL, dest=False, extra={"comparison": 2}),
+    OpDef("break", 0, DYNAMIC, kind=FLOWCTL, dest=False, compared=2),
     OpDef("breakp", 1, DYNAMIC, kind=FLOWCTL, dest=False),
     OpDef("call", 1, FLOW, kind=FLOWCTL, dest=False),
     OpDef("callnz", 2, FLOW, kind=FLOWCTL, dest=False),
