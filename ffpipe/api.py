@@ -1,5 +1,5 @@
-"""The public operations behind the CLI: compile, render, verify, bench (each takes a loaded Effect), and
-preprocess (a file's text after the preprocessor)."""
+"""The public operations behind the CLI: compile, render, verify, bench (each takes a loaded Effect, a Scene in
+RenderOptions, or both), and preprocess (a file's text after the preprocessor)."""
 
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ from .diagnostics import Diagnostics, UsageError
 from .frame import Backend, Frame
 from .ir.module import Effect, Pass, Technique
 from .scene.frame_builder import pick_technique, technique_label
+from .scene.model import Scene
 from .verify.compare import DEFAULT_THRESHOLD, DEFAULT_THRESHOLD_REASON, compare_images, coverage_from_two_clears
 
 BACKENDS = ("gpu", "interp")
@@ -27,7 +28,12 @@ RASTERIZER_MODEL = ("integer edge functions, 8 subpixel bits, round-half-even sn
 
 @dataclass
 class RenderOptions:
-    """Everything that picks and binds what is drawn (the CLI's shared render options)."""
+    """Everything that picks and binds what is drawn (the CLI's shared render options).
+
+    With a `scene`, the scene gives the size, clear colour, camera, device state and geometry (`mesh`,
+    `size` and `clear_color` are not used); the effect, when one is given, is drawn by the scene's draws that
+    name none, with `technique`, `pass_name`, `sets` and `textures`.
+    """
 
     technique: str | None = None
     pass_name: str | None = None
@@ -39,6 +45,7 @@ class RenderOptions:
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
     time: float = 0.0
     binds: dict[str, str] = field(default_factory=dict)  # --bind PARAM=SEMANTIC
+    scene: Scene | None = None
 
 
 def preprocess_file(path: str | Path, *, defines: Mapping[str, str] | None = None,
@@ -67,6 +74,29 @@ def select(effect: Effect, technique: str | None, pass_name: str | None) -> Iter
                 raise UsageError(f"technique '{technique_label(effect, tech)}' has no pass '{pass_name}'; "
                                  f"it has: {have}")
         yield tech, passes
+
+
+Target = tuple[Technique | None, list[Pass] | None]
+
+
+def targets(effect: Effect | None, options: RenderOptions) -> Iterator[Target]:
+    """What render, verify and bench draw: each selected technique of the effect (in the scene, when one is
+    given), or the scene alone (technique None)."""
+    scene = options.scene
+    if effect is None:
+        if scene is None:
+            raise UsageError("nothing to draw: give an effect file, a scene (--scene FILE), or both")
+        used = [flag for flag, value in (("--technique", options.technique), ("--pass", options.pass_name),
+                                         ("--set", options.sets), ("--texture", options.textures),
+                                         ("--bind", options.binds)) if value]
+        if used:
+            raise UsageError(f"{used[0]} applies to an effect, and none is given (the scene's draws name theirs)")
+        yield None, None
+        return
+    if scene is not None and not scene.uses_command_effect:
+        raise UsageError(f"every draw of scene '{scene.path or '<scene>'}' names its own effect (or 'effect: "
+                         "null'), so the effect given is not drawn; leave it out, or drop 'effect:' from a draw")
+    yield from select(effect, options.technique, options.pass_name)
 
 
 def compile_effect(effect: Effect, out_dir: str | Path, *, technique: str | None = None,
@@ -108,21 +138,43 @@ def backend(name: str) -> Backend:
     return _backends[name]
 
 
-def build(effect: Effect, options: RenderOptions, technique: Technique, passes: list[Pass],
-          diagnostics: Diagnostics | None = None) -> Frame:
+def build(effect: Effect | None, options: RenderOptions, technique: Technique | None,
+          passes: list[Pass] | None, diagnostics: Diagnostics | None = None) -> Frame:
+    """The frame of one target (see `targets`)."""
     from .scene.frame_builder import build_frame
+    from .scene.scene_frame import CommandEffect, build_scene_frame
 
+    if options.scene is not None:
+        command = None if effect is None else CommandEffect(effect, technique, passes, options.sets,
+                                                            options.textures, options.binds)
+        return build_scene_frame(options.scene, command, pixel_center=options.pixel_center, time=options.time,
+                                 diagnostics=diagnostics)
+    assert effect is not None
     return build_frame(effect, technique, options.mesh, options.size, options.sets, options.textures,
                        pixel_center=options.pixel_center, clear_color=options.clear_color, time=options.time,
                        base_dir=Path.cwd(), passes=passes, diagnostics=diagnostics, binds=options.binds)
 
 
-def render(effect: Effect, options: RenderOptions, backend_name: str = "gpu", *,
+def render(effect: Effect | None, options: RenderOptions, backend_name: str = "gpu", *,
            diagnostics: Diagnostics | None = None) -> np.ndarray:
-    """The image of one technique (the first unless options.technique names one), (H, W, 4) uint8; warnings
-    of lowering the passes for the mesh go to `diagnostics`."""
-    tech, passes = next(select(effect, options.technique, options.pass_name))
+    """The image of one technique (the first unless options.technique names one), or of the scene when only
+    a scene is given, (H, W, 4) uint8; warnings of lowering go to `diagnostics`."""
+    tech, passes = next(targets(effect, options))
     return backend(backend_name).render(build(effect, options, tech, passes, diagnostics))
+
+
+def _labels(effect: Effect | None, options: RenderOptions, tech: Technique | None,
+            passes: list[Pass] | None) -> dict:
+    """What a report says was drawn."""
+    out: dict = {"effect": str(effect.path) if effect is not None else None,
+                 "technique": technique_label(effect, tech) if effect is not None and tech is not None else None,
+                 "passes": [pass_label(tech, p) for p in passes] if tech is not None and passes else []}
+    if options.scene is not None:
+        out["scene"] = str(options.scene.path) if options.scene.path else "<scene>"
+        out["draws"] = len(options.scene.draws)
+    else:
+        out["mesh"] = options.mesh
+    return out
 
 
 @dataclass
@@ -142,9 +194,10 @@ def threshold_and_reason(threshold: int | None) -> tuple[int, str]:
     return threshold, "set with --threshold"
 
 
-def verify(effect: Effect, options: RenderOptions, threshold: int | None = None, *,
+def verify(effect: Effect | None, options: RenderOptions, threshold: int | None = None, *,
            diagnostics: Diagnostics | None = None) -> list[VerifyResult]:
-    """Render every selected technique on both back ends and compare them (spec.md section 6).
+    """Render every selected technique (or the scene's whole frame) on both back ends and compare them
+    (spec.md section 6).
 
     Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
     exactly; neither back end ever stands in for the other.
@@ -154,31 +207,28 @@ def verify(effect: Effect, options: RenderOptions, threshold: int | None = None,
     exact = "llvmpipe" in renderer.lower()
     threshold, reason = threshold_and_reason(threshold)
     results = []
-    for tech, passes in select(effect, options.technique, options.pass_name):
+    for tech, passes in targets(effect, options):
         frame = build(effect, options, tech, passes, diagnostics)
         probe = replace(frame, clear_color=PROBE_CLEAR)
         images = {b.name: (b.render(frame), b.render(probe)) for b in (gpu, interp)}
-        cov = {name: coverage_from_two_clears(img, img_probe, options.clear_color, PROBE_CLEAR)
+        cov = {name: coverage_from_two_clears(img, img_probe, frame.clear_color, PROBE_CLEAR)
                for name, (img, img_probe) in images.items()}
         comparison = compare_images(images["gpu"][0], images["interp"][0], threshold=threshold,
                                     coverage_gpu=cov["gpu"], coverage_interp=cov["interp"],
                                     exact_coverage=exact, threshold_reason=reason)
-        meta = {"effect": str(effect.path), "technique": technique_label(effect, tech),
-                "passes": [pass_label(tech, p) for p in passes], "renderer": renderer,
-                "rasterizer_model": RASTERIZER_MODEL, "pixel_center": options.pixel_center,
-                "mesh": options.mesh}
-        results.append(VerifyResult(meta["technique"], meta["passes"], comparison,
+        meta = {**_labels(effect, options, tech, passes), "renderer": renderer,
+                "rasterizer_model": RASTERIZER_MODEL, "pixel_center": options.pixel_center}
+        results.append(VerifyResult(meta["technique"] or "scene", meta["passes"], comparison,
                                     images["gpu"][0], images["interp"][0], meta))
     return results
 
 
-def bench(effect: Effect, options: RenderOptions, frames: int = 5, *,
+def bench(effect: Effect | None, options: RenderOptions, frames: int = 5, *,
           diagnostics: Diagnostics | None = None) -> dict:
     """Median frame times of both back ends after one warm-up frame, and the interpreter's parts."""
-    tech, passes = next(select(effect, options.technique, options.pass_name))
+    tech, passes = next(targets(effect, options))
     frame = build(effect, options, tech, passes, diagnostics)
-    result: dict = {"effect": str(effect.path), "technique": technique_label(effect, tech),
-                    "size": list(options.size), "mesh": options.mesh, "frames": frames,
+    result: dict = {**_labels(effect, options, tech, passes), "size": list(frame.size), "frames": frames,
                     "primitives": sum(int(len(d.geometry.indices)) for d in frame.draws)}
     for name in BACKENDS:
         b = backend(name)

@@ -6,12 +6,16 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from . import api
 from .diagnostics import Diagnostics, FfpipeError, UsageError
 from .frame import PIXEL_CENTER_MODES
+
+if TYPE_CHECKING:
+    from .ir.module import Effect
 
 EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_ENV = 0, 1, 2, 3
 
@@ -68,13 +72,19 @@ def _defines(args: argparse.Namespace) -> dict[str, str]:
     return out
 
 
-def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512") -> None:
-    p.add_argument("effect", help="effect file (.fx or .yaml)")
+DEFAULT_SIZE, DEFAULT_CLEAR = (512, 512), (0.0, 0.0, 0.0, 1.0)
+
+
+def _add_render_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("effect", nargs="?", help="effect file (.fx or .yaml); optional with --scene")
+    p.add_argument("--scene", metavar="FILE", help="a scene file (YAML): size, clear, camera, device state and "
+                   "draws; the effect given, if any, is drawn by the draws that name none")
     _add_preprocessor_options(p)
     p.add_argument("--technique", "-t", help="technique name (default: the first; verify: all)")
     p.add_argument("--pass", dest="pass_name", help="draw only this pass")
-    p.add_argument("--mesh", default="torus", help="quad | sphere | torus | a mesh file (OBJ, PLY, glTF, STL)")
-    p.add_argument("--size", type=_size, default=_size(default_size), help="WIDTHxHEIGHT")
+    p.add_argument("--mesh", help="quad | sphere | torus (default) | a mesh file (OBJ, PLY, glTF, STL); not with "
+                   "--scene, whose draws give their geometry")
+    p.add_argument("--size", type=_size, help="WIDTHxHEIGHT (default 512x512, or the scene's size)")
     p.add_argument("--set", dest="sets", action="append", default=[], metavar="NAME=VALUE",
                    help="set a parameter: a comma list, 16 numbers for a matrix, or a D3DCOLOR 0xAARRGGBB")
     p.add_argument("--texture", dest="textures", action="append", default=[], metavar="NAME=FILE",
@@ -83,17 +93,28 @@ def _add_render_options(p: argparse.ArgumentParser, default_size: str = "512x512
                    help="bind a parameter as if it had a semantic ffpipe binds (WVP=WORLDVIEWPROJECTION)")
     p.add_argument("--pixel-center", choices=PIXEL_CENTER_MODES, default="d3d9",
                    help="d3d9: move pixel centres as Direct3D 9 does (default); gl: leave GL's")
-    p.add_argument("--clear", type=_color, default=(0.0, 0.0, 0.0, 1.0), metavar="0xAARRGGBB",
-                   help="clear colour (default opaque black)")
+    p.add_argument("--clear", type=_color, metavar="0xAARRGGBB",
+                   help="clear colour (default opaque black, or the scene's clear)")
     p.add_argument("--time", type=float, default=0.0, metavar="SECONDS", help="value of the TIME semantic")
     p.add_argument("--strict", action="store_true", help="treat warnings as errors")
 
 
-def _options(args: argparse.Namespace) -> api.RenderOptions:
-    return api.RenderOptions(technique=args.technique, pass_name=args.pass_name, mesh=args.mesh,
-                             size=args.size, sets=_pairs(args.sets, "--set"),
+def _options(args: argparse.Namespace, diag: Diagnostics) -> api.RenderOptions:
+    scene = None
+    if args.scene is not None:
+        from .scene.model import Scene
+
+        if args.mesh is not None:
+            raise UsageError("--mesh does not go with --scene: the scene's draws give their geometry "
+                             "(vertices: or mesh:)")
+        scene = Scene.load(args.scene, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
+        scene.size = args.size or scene.size
+        scene.clear = args.clear or scene.clear
+    return api.RenderOptions(technique=args.technique, pass_name=args.pass_name, mesh=args.mesh or "torus",
+                             size=args.size or DEFAULT_SIZE, sets=_pairs(args.sets, "--set"),
                              textures=_pairs(args.textures, "--texture"), pixel_center=args.pixel_center,
-                             clear_color=args.clear, time=args.time, binds=_pairs(args.binds, "--bind"))
+                             clear_color=args.clear or DEFAULT_CLEAR, time=args.time, scene=scene,
+                             binds=_pairs(args.binds, "--bind"))
 
 
 def _load(args: argparse.Namespace, diag: Diagnostics):
@@ -102,6 +123,14 @@ def _load(args: argparse.Namespace, diag: Diagnostics):
     effect = load(args.effect, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
     report_invalid_techniques(effect, diag, getattr(args, "technique", None))
     return effect
+
+
+def _drawn(args: argparse.Namespace, diag: Diagnostics) -> tuple[Effect | None, api.RenderOptions]:
+    """The effect (None with a scene alone) and the render options of render, verify and bench."""
+    if args.effect is None and args.scene is None:
+        raise UsageError("give an effect file, a scene (--scene FILE), or both")
+    effect = _load(args, diag) if args.effect is not None else None
+    return effect, _options(args, diag)
 
 
 def _save_png(image, path: Path, opaque: bool = False) -> None:
@@ -131,8 +160,8 @@ def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
 
 
 def cmd_render(args: argparse.Namespace, diag: Diagnostics) -> int:
-    effect = _load(args, diag)
-    image = api.render(effect, _options(args), args.backend, diagnostics=diag)
+    effect, options = _drawn(args, diag)
+    image = api.render(effect, options, args.backend, diagnostics=diag)
     _save_png(image, Path(args.output), opaque=args.opaque)
     print(args.output)
     return EXIT_OK
@@ -141,8 +170,8 @@ def cmd_render(args: argparse.Namespace, diag: Diagnostics) -> int:
 def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
     from .verify.report import summary_text, write_report
 
-    effect = _load(args, diag)
-    results = api.verify(effect, _options(args), args.threshold, diagnostics=diag)
+    effect, options = _drawn(args, diag)
+    results = api.verify(effect, options, args.threshold, diagnostics=diag)
     for r in results:
         if args.report:
             folder = Path(args.report) if len(results) == 1 else Path(args.report) / r.technique
@@ -197,14 +226,16 @@ def cmd_compare(args: argparse.Namespace, diag: Diagnostics) -> int:
 
 
 def cmd_bench(args: argparse.Namespace, diag: Diagnostics) -> int:
-    effect = _load(args, diag)
-    result = api.bench(effect, _options(args), frames=args.frames, diagnostics=diag)
+    effect, options = _drawn(args, diag)
+    result = api.bench(effect, options, frames=args.frames, diagnostics=diag)
     if args.json:
         print(json.dumps(result, indent=2))
     else:
         parts = ", ".join(f"{k} {v:.1f} ms" for k, v in result.get("interp_parts_ms", {}).items())
-        print(f"{result['effect']} [{result['technique']}] {result['size'][0]}x{result['size'][1]}, "
-              f"{result['triangles']} triangles, median of {result['frames']} frames")
+        drawn = " + ".join(x for x in (result["effect"], result.get("scene")) if x)
+        technique = f" [{result['technique']}]" if result["technique"] else ""
+        print(f"{drawn}{technique} {result['size'][0]}x{result['size'][1]}, "
+              f"{result['primitives']} primitives, median of {result['frames']} frames")
         print(f"  gpu    {result['gpu_frame_ms']:9.2f} ms  ({result['renderer']})")
         print(f"  interp {result['interp_frame_ms']:9.2f} ms  ({parts})")
         print(f"  ratio  {result['ratio']:9.2f}x")

@@ -32,9 +32,10 @@ def _example(type_: Type) -> str:
     return ",".join(["0"] * type_.size) if type_.size <= 4 else f"{type_.size} comma-separated numbers"
 
 
-def _d3dcolor(text: str, type_: Type, name: str) -> np.ndarray:
+def _d3dcolor(text: str, type_: Type, name: str, label: str | None = None) -> np.ndarray:
     if not type_.is_vector or type_.shape not in ((3,), (4,)):
-        raise UsageError(f"--set {name}: a D3DCOLOR hex value fits a float3 or float4, but {name} is {type_}")
+        raise UsageError(f"{label or '--set ' + name}: a D3DCOLOR hex value fits a float3 or float4, but {name} "
+                         f"is {type_}")
     word = int(text, 16)
     a, r, g, b = ((word >> s) & 0xFF for s in (24, 16, 8, 0))
     rgba = np.array([r, g, b, a], dtype=np.float32) / np.float32(255.0)
@@ -52,7 +53,7 @@ def parse_d3dcolor(text: str, what: str = "colour") -> tuple[float, float, float
     return tuple(float(x) for x in values)  # type: ignore[return-value]
 
 
-def _number(token: str, name: str) -> float:
+def _number(token: str, label: str) -> float:
     word = token.strip().lower()
     if word in _BOOL_WORDS:
         return _BOOL_WORDS[word]
@@ -61,29 +62,32 @@ def _number(token: str, name: str) -> float:
     try:
         x = float(word)
     except ValueError:
-        raise UsageError(f"--set {name}: '{token.strip()}' is not a number") from None
+        raise UsageError(f"{label}: '{token.strip()}' is not a number") from None
     if not math.isfinite(x):
-        raise UsageError(f"--set {name}: '{token.strip()}' is not a finite number")
+        raise UsageError(f"{label}: '{token.strip()}' is not a finite number")
     return x
 
 
-def parse_value(text: str, type_: Type, name: str) -> np.ndarray:
-    """Parse the value of parameter `name` (of `type_`); UsageError naming it and the count it expects."""
+def parse_value(text: str, type_: Type, name: str, label: str | None = None) -> np.ndarray:
+    """Parse the value of parameter `name` (of `type_`); UsageError naming it (as `label`, `--set NAME` by
+    default) and the count it expects."""
+    where = label or f"--set {name}"
     if type_.is_sampler:
-        raise UsageError(f"--set {name}: {name} is a sampler; bind its texture with --texture NAME=FILE")
+        raise UsageError(f"{where}: {name} is a sampler; bind its texture with --texture NAME=FILE")
     body = text.strip()
     if len(body) >= 2 and body[0] + body[-1] in ("{}", "[]", "()"):
         body = body[1:-1].strip()
     if _HEX.fullmatch(body) and type_.is_vector and type_.shape in ((3,), (4,)):
-        return _d3dcolor(body, type_, name)
+        return _d3dcolor(body, type_, name, where)
     tokens = body.split(",") if body else []
     if not tokens or any(not t.strip() for t in tokens):
-        raise UsageError(f"--set {name}: expected {type_.size} comma-separated number(s) for a {type_}, "
-                         f"got '{text}' (e.g. --set {name}={_example(type_)})")
+        example = f" (e.g. --set {name}={_example(type_)})" if label is None else ""
+        raise UsageError(f"{where}: expected {type_.size} comma-separated number(s) for a {type_}, "
+                         f"got '{text}'{example}")
     if len(tokens) != type_.size:
         what = "element after element, " if type_.is_array else ""
         what += "matrix rows as in D3DXMATRIX, " if len(type_.shape) == 2 else ""
-        raise UsageError(f"--set {name}: a {type_} takes {type_.size} number(s) ({what}comma-separated), "
+        raise UsageError(f"{where}: a {type_} takes {type_.size} number(s) ({what}comma-separated), "
                          f"got {len(tokens)}")
-    values = np.array([_number(t, name) for t in tokens], dtype=np.float32)
+    values = np.array([_number(t, where) for t in tokens], dtype=np.float32)
     return values.reshape(type_.value_shape)
