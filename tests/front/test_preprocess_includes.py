@@ -154,3 +154,27 @@ def test_a_state_block_macro_from_a_header_drives_a_real_pass(tmp_path):
     assert span.notes == (f"in expansion of macro 'BW_END', defined at {header}:5",)
     # The fragment program the stages lowered to multiplies texture by diffuse (MODULATE2X: * 2).
     assert pass_.fragment is not None
+
+
+def test_the_code_of_a_yaml_effect_is_preprocessed_with_defines_and_includes(tmp_path):
+    write(tmp_path / "inc" / "tiling.fxh", "#define TILING 4.0\n")
+    effect_file = write(tmp_path / "e.yaml", (
+        "code: |\n"
+        '  #include "tiling.fxh"\n'
+        "  #ifdef DOUBLE\n"
+        "  float Tiling = TILING * 2.0;\n"
+        "  #else\n"
+        "  float Tiling = TILING;\n"
+        "  #endif\n"
+        "techniques:\n"
+        "  T:\n"
+        "    - name: P\n"
+        "      states:\n"
+        "        CullMode: None\n"))
+    plain = parse_file(str(effect_file), include_dirs=[tmp_path / "inc"])
+    doubled = parse_file(str(effect_file), include_dirs=[tmp_path / "inc"], defines={"DOUBLE": "1"})
+    assert plain.parameters["Tiling"].value == (4.0,)
+    assert doubled.parameters["Tiling"].value == (8.0,)  # 4.0 * 2.0
+    # Positions are those of the YAML file: 'Tiling' on line 4, column 9 (two spaces of indent, 'float ').
+    span = doubled.parameters["Tiling"].span
+    assert (span.path, span.line, span.col) == (str(effect_file), 4, 9)
