@@ -119,6 +119,11 @@ class Preprocessor:
             if line.directive:
                 active = self._directive(line.tokens, file, groups, active, depth)
             elif active and line.tokens:
+                first, last = line.tokens[0], line.tokens[-1]
+                if first.line == last.line and not any(t.kind == "id" and (t.text in self.macros or t.text ==
+                                                                           "__LINE__") for t in line.tokens):
+                    self.out.place_line(line.tokens, file.blanked_line(first))  # nothing to expand
+                    continue
                 for tok in self.expander.expand(line.tokens, file.more_text):
                     self.out.place(tok, file.blanked_line(tok))
         if groups:

@@ -128,6 +128,16 @@ class OutputBuilder:
             self.pieces.setdefault(len(self.lines) - 1, []).append(Piece(col, tok))
         self.lines[-1] = cur + tok.text
 
+    def place_line(self, tokens: list[Token], blanked: str) -> None:
+        """The tokens of one physical line that expands to itself: the line as is, when it starts an output
+        line (as it does unless an expansion is already there); else token by token."""
+        self.advance(tokens[0].source, tokens[0].line)
+        if self.lines[-1] == "" and self._aligned:
+            self.lines[-1] = blanked.rstrip()
+            return
+        for tok in tokens:
+            self.place(tok, blanked)
+
     def result(self, sources: list[Source]) -> Preprocessed:
         if not self.lines:
             self._new_line(sources[0], 1)
