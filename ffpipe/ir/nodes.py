@@ -128,14 +128,20 @@ class Binary(Expr):
 INTRINSICS = (
     "mul", "dot", "cross", "normalize", "length", "distance", "max", "min", "clamp", "saturate", "lerp",
     "pow", "exp", "exp2", "log", "log2", "sqrt", "rsqrt", "abs", "reflect", "sin", "cos", "tan", "frac",
-    "floor", "ceil", "step", "smoothstep", "sign", "fmod", "transpose", "any", "all",
+    "floor", "ceil", "step", "smoothstep", "sign", "fmod", "transpose", "any", "all", "acos", "asin", "atan",
+    "atan2", "sinh", "cosh", "tanh", "trunc", "ddx", "ddy",
 )
+# Screen-space derivatives (fragment programs only): ddx is the change to the next pixel right, ddy to the
+# next pixel down (D3D9's y), both within the pixel's 2x2 quad (per row for ddx, per column for ddy).
+DERIVATIVES = ("ddx", "ddy")
 
 # Classes of intrinsics by how they type-check (the front end and the validator both read these).
 UNARY_COMPONENTWISE = ("saturate", "abs", "sqrt", "rsqrt", "exp", "exp2", "log", "log2", "sin", "cos", "tan",
-                       "frac", "floor", "ceil", "sign", "normalize")
+                       "frac", "floor", "ceil", "sign", "normalize", "acos", "asin", "atan", "sinh", "cosh",
+                       "tanh", "trunc", "ddx", "ddy")
 # Per-component functions of several arguments of one shape -> their argument count.
-COMPONENTWISE = {"max": 2, "min": 2, "pow": 2, "step": 2, "fmod": 2, "clamp": 3, "lerp": 3, "smoothstep": 3}
+COMPONENTWISE = {"max": 2, "min": 2, "pow": 2, "step": 2, "fmod": 2, "atan2": 2, "clamp": 3, "lerp": 3,
+                 "smoothstep": 3}
 
 
 @dataclass(eq=False)

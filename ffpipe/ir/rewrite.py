@@ -1,11 +1,12 @@
-"""Generic IR traversal: copy statements with some variables replaced by others, or list the variables used."""
+"""Generic IR traversal: copy statements with some variables replaced by others, list the variables used, or
+ask whether a program takes screen-space derivatives."""
 
 from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator, Mapping
 
-from .nodes import Expr, Stmt, Var
+from .nodes import DERIVATIVES, Call, Expr, Program, Stmt, Var
 
 
 def substitute(node: object, mapping: Mapping[Var, Var]) -> object:
@@ -38,3 +39,21 @@ def variables(node: object) -> Iterator[Var]:
         for f in dataclasses.fields(node):
             if f.name != "span":
                 yield from variables(getattr(node, f.name))
+
+
+def expressions(node: object) -> Iterator[Expr]:
+    """Every expression in `node` (an Expr, a Stmt, or a list/tuple of them), subexpressions included."""
+    if isinstance(node, (list, tuple)):
+        for n in node:
+            yield from expressions(n)
+    elif isinstance(node, (Expr, Stmt)) and dataclasses.is_dataclass(node):
+        if isinstance(node, Expr):
+            yield node
+        for f in dataclasses.fields(node):
+            if f.name != "span":
+                yield from expressions(getattr(node, f.name))
+
+
+def takes_derivatives(program: Program) -> bool:
+    """Whether the program calls ddx or ddy, which need its invocations in 2x2 quads."""
+    return any(isinstance(e, Call) and e.func in DERIVATIVES for e in expressions(program.body))

@@ -216,6 +216,8 @@ class _Checker:
     def call(self, e: ir.Call) -> Type:
         if e.func not in ir.INTRINSICS:
             raise self.fail(f"unknown intrinsic '{e.func}'")
+        if e.func in ir.DERIVATIVES and self.program.stage != ir.FRAGMENT:
+            raise self.fail(f"'{e.func}' outside a fragment program")
         ts = [self.expr(a) for a in e.args]
         for t in ts:
             self.numeric(t, f"'{e.func}'")

@@ -18,6 +18,7 @@ from ..back.numpy import evaluate
 from ..diagnostics import UsageError
 from ..frame import POINTS, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir import nodes as ir
+from ..ir.rewrite import takes_derivatives
 from .assemble import Rasterized, rasterize_draw
 from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels
 from .interpolate import interpolate_at
@@ -104,9 +105,9 @@ class InterpBackend:
                              sizes)
         quads = raster.quads
         samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
-        # Helper invocations (the uncovered pixels of a quad) only feed derivatives, and the only reads of
-        # derivatives are the samplers' levels of detail: without those, shade covered pixels alone.
-        helpers = any(s.needs_derivatives for s in samplers.values())
+        # Helper invocations (the uncovered pixels of a quad) only feed derivatives, read by the samplers'
+        # levels of detail and by ddx/ddy: without those, shade covered pixels alone.
+        helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
         fsamplers = {name: sample_fn(s, quads=helpers) for name, s in samplers.items()}
         reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
         sprite_inputs = [v.semantic for v in pass_.fragment.inputs
@@ -116,7 +117,8 @@ class InterpBackend:
             part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))
             tri, px, py, depth, inputs, covered = self._timed("raster", _fragment_inputs, frame, raster, layout,
                                                               part, helpers, reads_vpos, sprite_inputs)
-            fres = self._timed("fragment", evaluate, pass_.fragment, inputs, draw.uniforms, fsamplers, tri.size)
+            fres = self._timed("fragment", evaluate, pass_.fragment, inputs, draw.uniforms, fsamplers, tri.size,
+                               helpers)
             live = covered
             if fres.killed is not None:
                 live = ~fres.killed if live is None else (live & ~fres.killed)

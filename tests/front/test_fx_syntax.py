@@ -330,3 +330,100 @@ def test_arrays_pass_to_functions_shared_or_copied():
         "    c = pick(C, 1) + bump(C) + float4(t[0], t[1]);")
     # C[1] + (C[0] + 10) + (1, 1, 2, 2) = (5 + 11 + 1, 6 + 12 + 1, 7 + 13 + 2, 8 + 14 + 2)
     assert color(text) == [17.0, 19.0, 22.0, 24.0]
+
+
+# ---------------------------------------------------------------- intrinsics of shader models 2 and 3
+
+
+@pytest.mark.parametrize(("expr", "expected"), [
+    ("degrees(3.14159265)", 180.0),
+    ("radians(90)", 1.5707963),
+    ("log10(1000)", 3.0),
+    ("round(2.5) + round(-2.5) * 10", 3.0 - 20.0),          # halves round up: 3 and -2
+    ("trunc(-2.75) + trunc(2.75) * 10", -2.0 + 20.0),
+    ("ldexp(1.5, 3)", 12.0),                                 # 1.5 * 2^3
+    ("atan2(1, -1)", 2.3561945),                             # 3 pi / 4
+    ("acos(0.5) + asin(0.5)", 1.5707963),                    # pi/3 + pi/6
+    ("atan(1)", 0.7853982),
+    ("sinh(1) + cosh(1) - exp(1)", 0.0),                     # sinh + cosh = e
+    ("tanh(0.5)", 0.46211716),
+    ("determinant(float3x3(2, 0, 0, 1, 3, 0, 5, 7, 4))", 24.0),  # lower triangular: 2 * 3 * 4
+    ("determinant(float2x2(1, 2, 3, 4))", -2.0),                 # 1 * 4 - 2 * 3
+    ("determinant(float4x4(1,0,0,0, 0,2,0,0, 0,0,3,0, 9,9,9,4))", 24.0),
+])
+def test_scalar_intrinsics_by_their_definitions(expr, expected):
+    got = color(effect_with("", f"    c.x = {expr};"))[0]
+    assert got == pytest.approx(expected, abs=2e-5)
+
+
+def test_vector_intrinsics_by_their_definitions():
+    text = effect_with("", (
+        "    float s, co;\n"
+        "    sincos(0.5236, s, co);\n"                       # 30 degrees: (0.5, 0.866)
+        "    float ip;\n"
+        "    float fr = modf(-2.75, ip);\n"                   # ip = -2, fr = -0.75
+        "    float4 l = lit(0.6, 0.5, 2);\n"                  # (1, 0.6, 0.25, 1)
+        "    float4 dark = lit(-0.1, 0.5, 2);\n"              # n.l < 0: (1, 0, 0, 1)
+        "    c = float4(s, co, ip + fr * 10, l.y + l.z * 10 + dark.y + dark.z);"))
+    assert color(text) == pytest.approx([0.5, 0.866, -2.0 - 7.5, 0.6 + 2.5], abs=1e-4)
+
+
+def test_geometric_intrinsics_by_their_definitions():
+    text = effect_with("", (
+        # refract straight through (eta 1) keeps the direction; total internal reflection gives 0:
+        # i = (0.6, -0.8, 0), n = (0, 1, 0): dot = -0.8, k = 1 - 4 (1 - 0.64) = -0.44 < 0 for eta = 2
+        "    float3 i = float3(0.6, -0.8, 0), n = float3(0, 1, 0);\n"
+        "    float3 same = refract(i, n, 1.0);\n"
+        "    float3 none = refract(i, n, 2.0);\n"
+        # faceforward flips n when i and ng point the same way: -n * sign(dot(i, ng)) = -n * sign(-0.8) = n
+        "    float3 f = faceforward(n, i, n);\n"
+        "    float4 d = dst(float4(9, 2, 3, 9), float4(9, 5, 9, 7));\n"   # (1, 2 * 5, 3, 7)
+        "    int4 b = D3DCOLORtoUBYTE4(float4(1, 0.5, 0, 0.2));\n"        # (0, 127, 255, 51) from .zyxw * 255.002
+        "    c = float4(same.x + same.y * 10, dot(none, 1) + f.y, d.y + d.z * 100 + d.w * 1000, "
+        "b.x + b.y + b.z * 1000 + b.w * 100000);"))
+    got = color(text)
+    # same = (0.6, -0.8, 0): 0.6 - 8; none = 0 and f = (0, 1, 0): 1; d: 10 + 300 + 7000
+    assert got[:3] == pytest.approx([0.6 - 8.0, 1.0, 7310.0], abs=1e-4)
+    assert got[3] == 0 + 127 + 255_000 + 5_100_000  # 0.5 * 255.001953 = 127.5 truncates to 127
+
+
+def test_derivatives_are_taken_per_quad_row_and_column():
+    # One 2x2 quad: corner c is pixel (c % 2, c // 2) in GL window space, y up. f = x + 10 y (GL y).
+    text = ("float4 ps(float2 f : TEXCOORD0) : COLOR { return float4(ddx(f.x), ddy(f.x), fwidth(f.x), 1); }\n"
+            "technique T { pass P { PixelShader = compile ps_2_0 ps(); } }\n")
+    program = parse(text).techniques[0].passes[0].fragment
+    f = np.array([[0.0, 0], [1.0, 0], [10.0, 0], [11.0, 0]], np.float32)
+    out = evaluate(program, {"TEXCOORD0": f}, {}, quads=True).outputs["COLOR0"]
+    # ddx = right - left = 1 in both rows; ddy runs down the screen (D3D9), against GL's y: 0 - 10 = -10
+    assert out[:, :3].tolist() == [[1.0, -10.0, 11.0]] * 4
+    assert evaluate(program, {"TEXCOORD0": f}, {}).outputs["COLOR0"][:, :3].tolist() == [[0.0, 0.0, 0.0]] * 4
+
+
+@pytest.mark.parametrize(("call", "message"), [
+    ("texCUBE(S, p.xyz)", "'texCUBE': cube textures are not supported"),
+    ("tex3D(S, p.xyz)", "'tex3D': volume textures are not supported"),
+    ("tex2Dgrad(S, p.xy, p.xy, p.xy)", "'tex2Dgrad': sampling with explicit gradients is not supported"),
+    ("isnan(p)", "'isnan': isnan is not supported"),
+    ("ddx(p)", "'ddx' is only available in a pixel shader"),
+    ("fwidth(p)", "'fwidth' is only available in a pixel shader"),
+])
+def test_refused_intrinsics_are_named_at_the_call(call, message):
+    text = effect_with("sampler S;", f"    c = {call};")
+    head = error(text).splitlines()[0]
+    line = text.splitlines().index(f"    c = {call};") + 1
+    assert head.startswith(f"t.fx:{line}:9: error: {message}"), head
+
+
+def test_tex1d_reads_the_middle_row():
+    text = ("sampler S;\nfloat4 ps(float4 t : TEXCOORD0) : COLOR { return tex1D(S, t.x) + tex1Dproj(S, t); }\n"
+            "technique T { pass P { PixelShader = compile ps_2_0 ps(); } }\n")
+    program = parse(text).techniques[0].passes[0].fragment
+    seen = []
+
+    def sampler(coord, mode):
+        seen.append((mode, coord[0].tolist()))
+        return np.zeros((coord.shape[0], 4), np.float32)
+
+    evaluate(program, {"TEXCOORD0": np.array([[0.25, 9, 9, 2.0]], np.float32)}, {}, {"S": sampler})
+    # tex1D(u) is (u, 0.5); tex1Dproj (u, _, _, w) is (u, 0.5 w, 0, w), which divides to (u / w, 0.5)
+    assert seen == [("plain", [0.25, 0.5]), ("proj", [0.25, 1.0, 0.0, 2.0])]

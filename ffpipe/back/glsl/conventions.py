@@ -17,7 +17,8 @@ lives here so that it can be read, and checked, once:
 - Points: gl_PointSize from PSIZE or the render state, clamped as D3D9 clamps; point sprites read
   gl_PointCoord (upper-left origin) unchanged. Lines: GL_LINES, one pixel wide, as D3D9 draws them.
 - Flat shading: `flat` COLORn varyings and the first vertex as provoking vertex (D3D9's).
-- Screen orientation: GL reads the bottom row first; `rows_top_first` flips once, on readback.
+- Screen orientation: GL reads the bottom row first; `rows_top_first` flips once, on readback. GL's window
+  y runs up, so the HLSL derivative ddy is the negated dFdy (`derivative`).
 - Culling: D3D judges winding as seen on the screen, clockwise being front; see `cull_face`.
 - Output-merger and sampler enums: D3D9 numbers (ffp.states) to GL enums.
 """
@@ -109,6 +110,12 @@ def uniform_data(value: np.ndarray, t: Type) -> np.ndarray:
     if data.size != t.size:
         raise FfpipeError(f"a {t} uniform needs {t.size} values, got {data.size}")
     return data
+
+
+def derivative(func: str, x: str) -> str:
+    """HLSL ddx/ddy: GL's window x runs the same way as D3D's, but its y runs up where D3D's runs down, so
+    ddy is the negated dFdy (llvmpipe takes both per row/column of the 2x2 quad, as the interpreter does)."""
+    return f"dFdx({x})" if func == "ddx" else f"(-dFdy({x}))"
 
 
 def transpose(m: str) -> str:

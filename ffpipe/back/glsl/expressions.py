@@ -36,7 +36,7 @@ from .syntax import XYZW, arguments, strip_parens
 
 _COMPARE_FUNCS = {"<": "lessThan", "<=": "lessThanEqual", ">": "greaterThan", ">=": "greaterThanEqual",
                   "==": "equal", "!=": "notEqual"}
-_RENAMED = {"lerp": "mix", "rsqrt": "inversesqrt", "frac": "fract"}
+_RENAMED = {"lerp": "mix", "rsqrt": "inversesqrt", "frac": "fract", "atan2": "atan"}
 # Argument positions where GLSL accepts a scalar beside vectors (max(vec3, float) ...); elsewhere a
 # scalar argument of a vector call is widened.
 _SCALAR_OK = {"max": {1}, "min": {1}, "clamp": {1, 2}, "lerp": {2}, "step": {0}, "smoothstep": {0, 1}}
@@ -193,6 +193,8 @@ class ExprPrinter:
             return conventions.mul(printed[0], args[0].type, printed[1], args[1].type)
         if f == "transpose":
             return conventions.transpose(printed[0])
+        if f in ("ddx", "ddy"):
+            return conventions.derivative(f, printed[0])
         if f in ("any", "all"):
             return self._any_all(f, printed[0], args[0].type)
         if f in _NOT_PER_COMPONENT:

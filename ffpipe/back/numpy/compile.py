@@ -30,6 +30,7 @@ class Context:
     vals: dict[ir.Var, np.ndarray]
     samplers: dict[str, SampleFn]
     killed: np.ndarray | None = None
+    quads: bool = False  # invocations come in 2x2 quads (4 consecutive), so derivatives can be taken
 
 
 ExprFn = Callable[[Context], np.ndarray]
@@ -150,7 +151,32 @@ def _binary(e: ir.Binary) -> ExprFn:
     return run
 
 
+# Within a quad of 4 consecutive invocations, corner c is pixel (x + c % 2, y + c // 2) in GL window space
+# (y up; raster.coverage.QUAD_DX/QUAD_DY): ddx is right minus left in each row, ddy (D3D9's y, down) is
+# lower minus upper in each column, that is the GL row below minus the GL row above.
+_DDX_FROM = (np.array([1, 1, 3, 3]), np.array([0, 0, 2, 2]))
+_DDY_FROM = (np.array([0, 1, 0, 1]), np.array([2, 3, 2, 3]))
+
+
+def _derivative(e: ir.Call) -> ExprFn:
+    """ddx/ddy per 2x2 quad; zero where invocations do not come in quads (nothing to difference)."""
+    arg = compile_expr(e.args[0])
+    later, earlier = _DDX_FROM if e.func == "ddx" else _DDY_FROM
+    shape = e.type.shape
+
+    def run(ctx: Context) -> np.ndarray:
+        x = materialise(cast(arg(ctx), "float"), ctx.n, shape)
+        if not ctx.quads or ctx.n % 4:
+            return np.zeros_like(x)
+        q = x.reshape(ctx.n // 4, 4, *shape)
+        return (q[:, later] - q[:, earlier]).reshape(x.shape)
+
+    return run
+
+
 def _call(e: ir.Call) -> ExprFn:
+    if e.func in ir.DERIVATIVES:
+        return _derivative(e)
     impl = INTRINSIC_IMPLS.get(e.func)
     if impl is None:
         raise TypeError(f"numpy back end: unknown intrinsic {e.func!r}")

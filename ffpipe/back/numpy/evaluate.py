@@ -66,12 +66,14 @@ def _count(inputs: list[np.ndarray], count: int | None) -> int:
 
 
 def evaluate(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Mapping[str, np.ndarray],
-             samplers: Mapping[str, SampleFn] | None = None, count: int | None = None) -> EvalResult:
+             samplers: Mapping[str, SampleFn] | None = None, count: int | None = None,
+             quads: bool = False) -> EvalResult:
     """Evaluate `program` for N invocations (N = `count`, else the inputs' leading size).
 
     inputs: semantic -> (N, *shape) or (1, *shape); a missing input reads as zeros.
     uniforms: uniform variable name -> value of the variable's shape (broadcast to every invocation).
     samplers: sampler variable name -> SampleFn(coord (N, 2|4), mode) -> (N, 4).
+    quads: the invocations come in 2x2 quads, 4 consecutive ones each, for ddx/ddy (else they read 0).
     Outputs a program never writes come back as zeros.
     """
     compiled = compile_program(program)
@@ -86,7 +88,7 @@ def evaluate(program: ir.Program, inputs: Mapping[str, np.ndarray], uniforms: Ma
         vals[var] = _fit_uniform(var.name, uniforms[var.name], var.type)
     for var in (*program.outputs, *program.locals):
         vals.setdefault(var, zeros(var.type))
-    ctx = Context(n=n, vals=vals, samplers=dict(samplers or {}))
+    ctx = Context(n=n, vals=vals, samplers=dict(samplers or {}), quads=quads)
     with np.errstate(all="ignore"):
         compiled.body(ctx, None)
     outputs: dict[str, np.ndarray] = {}

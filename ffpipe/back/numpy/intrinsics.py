@@ -151,4 +151,12 @@ INTRINSIC_IMPLS: dict[str, Impl] = {
     "transpose": _transpose,
     "any": _reduce(np.any),
     "all": _reduce(np.all),
+    "acos": _elementwise(np.arccos),
+    "asin": _elementwise(np.arcsin),
+    "atan": _elementwise(np.arctan),
+    "atan2": _elementwise(np.arctan2),
+    "sinh": _elementwise(np.sinh),
+    "cosh": _elementwise(np.cosh),
+    "tanh": _elementwise(np.tanh),
+    "trunc": _elementwise(np.trunc),
 }

@@ -34,6 +34,8 @@ def assigned_names(body: ast.Stmt, functions: dict[str, ast.FunctionDef]) -> set
     for node in _children(body):
         if isinstance(node, ast.AssignStmt):
             names.add(_root(node.target) or "")
+        elif isinstance(node, ast.CallExpr) and node.func in ("sincos", "modf"):  # intrinsics with out arguments
+            names.update(_root(a) or "" for a in node.args[1:])
         elif isinstance(node, ast.CallExpr) and node.func in functions:
             for p, a in zip(functions[node.func].params, node.args, strict=False):
                 if {"out", "inout"} & set(p.qualifiers):

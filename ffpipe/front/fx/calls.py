@@ -5,13 +5,22 @@ back, the body lowered in place with its return value stored to a result variabl
 from __future__ import annotations
 
 from ...diagnostics import EffectError, Span, suggest
-from ...ir.nodes import LOCAL, SAMPLER, Assign, Const, Ref, Var
+from ...ir.nodes import FRAGMENT, LOCAL, SAMPLER, Assign, Call, Const, Ref, Var
 from ...ir.types import BOOL
 from . import ast
 from .ast_queries import always_returns, assigned_names, needs_return_flag
 from .context import InlineFrame, Scope
-from .conversions import coerce
-from .intrinsics import SAMPLE_FUNCTIONS, CallSite, known_functions, lower_intrinsic, lower_sample
+from .conversions import binary, coerce
+from .intrinsics import (
+    REFUSED,
+    SAMPLE_FUNCTIONS,
+    TEX1D_FUNCTIONS,
+    CallSite,
+    known_functions,
+    lower_intrinsic,
+    lower_sample,
+    lower_tex1d,
+)
 from .lvalues import LTarget
 from .statements import StatementLowerer
 from .structs import Binding, HType, StructType, StructVal, StructVar, Value, stored_value
@@ -24,20 +33,46 @@ class CallLowerer(StatementLowerer):
         if node.func in self.env.functions:
             return self._call_user(self.env.functions[node.func], node, scope, ctx)
         site = CallSite(node.func, node.span, [a.span for a in node.args], self.diagnostics)
-        if node.func in SAMPLE_FUNCTIONS:
+        if node.func in REFUSED:
+            raise EffectError(f"'{node.func}': {REFUSED[node.func]}", node.span)
+        if node.func in SAMPLE_FUNCTIONS or node.func in TEX1D_FUNCTIONS:
             site.arity(node.args, 2)
             sampler = self.expr(node.args[0], scope, ctx)
             if not (isinstance(sampler, Ref) and sampler.var.kind == SAMPLER):
                 raise EffectError(f"the first argument of '{node.func}' must be a sampler", node.args[0].span)
-            return lower_sample(site, sampler.var, self.value(node.args[1], scope, ctx))
+            coord = self.value(node.args[1], scope, ctx)
+            if node.func in TEX1D_FUNCTIONS:
+                return lower_tex1d(site, sampler.var, coord)
+            return lower_sample(site, sampler.var, coord)
         if node.func == "clip":
             raise EffectError("'clip' is a statement and has no value", node.span)
+        if node.func in ("ddx", "ddy", "fwidth"):
+            b = self._builder(node.span)
+            if b.program.stage != FRAGMENT:
+                raise EffectError(f"'{node.func}' is only available in a pixel shader", node.span)
+        if node.func in ("sincos", "modf"):
+            return self._out_intrinsic(node, site, scope, ctx)
         args = [self.value(a, scope, ctx) for a in node.args]
         result = lower_intrinsic(site, args)
         if result is None:
             choices = [*known_functions(), *self.env.functions]
             raise EffectError(f"unknown function '{node.func}'" + suggest(node.func, choices), node.span)
         return result
+
+    def _out_intrinsic(self, node: ast.CallExpr, site: CallSite, scope: Scope, ctx: InlineFrame | None) -> Value | None:
+        """sincos(x, out s, out c), and modf(x, out ip), which returns x - ip with ip = trunc(x) (both parts
+        keep the sign of x)."""
+        want = 3 if node.func == "sincos" else 2
+        if len(node.args) != want:
+            raise EffectError(f"'{node.func}' takes {want} arguments, got {len(node.args)}", node.span)
+        (x,) = site.floats([self.value(node.args[0], scope, ctx)])
+        if node.func == "sincos":
+            for arg, func in zip(node.args[1:], ("sin", "cos"), strict=True):
+                self._assign_target(self._lvalue(arg, scope), Call(func, (x,), x.type), arg.span, f"'{func}'")
+            return None
+        whole = Call("trunc", (x,), x.type)
+        self._assign_target(self._lvalue(node.args[1], scope), whole, node.args[1].span, "'modf'")
+        return binary("-", x, whole, node.span, self.diagnostics)
 
     def _call_user(
         self, fn: ast.FunctionDef, node: ast.CallExpr, scope: Scope, ctx: InlineFrame | None

@@ -6,12 +6,25 @@ IR has arguments of exactly the shapes its result implies (back ends need not br
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from ...diagnostics import Diagnostics, EffectError, Span
-from ...ir.nodes import COMPONENTWISE, UNARY_COMPONENTWISE, Binary, Call, Expr, Sample, Var
+from ...ir.nodes import (
+    COMPONENTWISE,
+    UNARY_COMPONENTWISE,
+    Binary,
+    Call,
+    Const,
+    Construct,
+    Expr,
+    Index,
+    Sample,
+    Select,
+    Var,
+)
 from ...ir.types import BOOL, FLOAT, Type, mat, vec
-from .conversions import check_numeric, convert, match_shapes, with_base
+from .conversions import binary, check_numeric, convert, match_shapes, unary, with_base
 
 SAMPLE_FUNCTIONS = {"tex2D": "plain", "tex2Dproj": "proj", "tex2Dbias": "bias", "tex2Dlod": "lod"}
 
@@ -165,7 +178,7 @@ CHECKERS: dict[str, Callable[[CallSite, list[Expr]], Expr]] = {
 
 
 def known_functions() -> list[str]:
-    return [*CHECKERS, *SAMPLE_FUNCTIONS]
+    return [*CHECKERS, *SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS]
 
 
 def lower_intrinsic(site: CallSite, args: list[Expr]) -> Expr | None:
@@ -186,3 +199,174 @@ def lower_sample(site: CallSite, sampler: Var, coord: Expr) -> Sample:
         )
     coord = site._truncate(coord, vec(need), 1)
     return Sample(sampler, coord, mode)
+
+
+# ---------------------------------------------------------------- intrinsics written with others
+#
+# HLSL functions without an IR intrinsic of their own, expanded here into the ones there are, with the
+# formulas of their HLSL definitions.
+
+
+def _call(name: str, *args: Expr) -> Expr:
+    """An IR Call of a per-component intrinsic, typed as its first argument."""
+    return Call(name, tuple(args), args[0].type)
+
+
+def _scaled(site: CallSite, args: list[Expr], factor: float) -> Expr:
+    site.arity(args, 1)
+    (a,) = site.floats(args)
+    return binary("*", a, Const(FLOAT, (factor,)), site.span, site.diagnostics)
+
+
+def _degrees(site: CallSite, args: list[Expr]) -> Expr:
+    return _scaled(site, args, 180.0 / math.pi)
+
+
+def _radians(site: CallSite, args: list[Expr]) -> Expr:
+    return _scaled(site, args, math.pi / 180.0)
+
+
+def _log10(site: CallSite, args: list[Expr]) -> Expr:
+    """log10(x) = log2(x) * log10(2)."""
+    site.arity(args, 1)
+    (a,) = site.floats(args)
+    return binary("*", _call("log2", a), Const(FLOAT, (math.log10(2.0),)), site.span, site.diagnostics)
+
+
+def _round(site: CallSite, args: list[Expr]) -> Expr:
+    """round(x) = floor(x + 0.5): halves round up, as the D3D9 compilers expand it."""
+    site.arity(args, 1)
+    (a,) = site.floats(args)
+    return _call("floor", binary("+", a, Const(FLOAT, (0.5,)), site.span, site.diagnostics))
+
+
+def _ldexp(site: CallSite, args: list[Expr]) -> Expr:
+    """ldexp(x, e) = x * exp2(e)."""
+    x, e = _same_shape_floats(site, args, 2, "ldexp")
+    return binary("*", x, _call("exp2", e), site.span, site.diagnostics)
+
+
+def _fwidth(site: CallSite, args: list[Expr]) -> Expr:
+    """fwidth(x) = abs(ddx(x)) + abs(ddy(x))."""
+    site.arity(args, 1)
+    (a,) = site.floats(args)
+    return binary("+", _call("abs", _call("ddx", a)), _call("abs", _call("ddy", a)), site.span, site.diagnostics)
+
+
+def _lit(site: CallSite, args: list[Expr]) -> Expr:
+    """lit(n.l, n.h, m) = (1, max(n.l, 0), n.l < 0 || n.h < 0 ? 0 : pow(n.h, m), 1)."""
+    site.arity(args, 3)
+    for i, a in enumerate(args):
+        if a.type.shape != ():
+            raise EffectError(f"argument {i + 1} of 'lit' must be a scalar, got {a.type}", site.arg_spans[i])
+    n_l, n_h, m = site.floats(args)
+    zero, one = Const(FLOAT, (0.0,)), Const(FLOAT, (1.0,))
+    d = site.diagnostics
+    dark = binary("||", binary("<", n_l, zero, site.span, d), binary("<", n_h, zero, site.span, d), site.span, d)
+    specular = Select(dark, zero, Call("pow", (n_h, m), FLOAT))
+    return Construct(vec(4), (one, Call("max", (n_l, zero), FLOAT), specular, one))
+
+
+def _faceforward(site: CallSite, args: list[Expr]) -> Expr:
+    """faceforward(n, i, ng) = -n * sign(dot(i, ng))."""
+    site.arity(args, 3)
+    n, i, ng = match_shapes(site.vectors(args), site.span, site.diagnostics, "'faceforward'")
+    flip = unary("-", Call("sign", (Call("dot", (i, ng), FLOAT),), FLOAT), site.span)
+    return binary("*", n, flip, site.span, site.diagnostics)
+
+
+def _refract(site: CallSite, args: list[Expr]) -> Expr:
+    """refract(i, n, eta): k = 1 - eta^2 (1 - dot(n, i)^2); 0 where k < 0, else eta i - (eta dot(n, i) + sqrt(k)) n."""
+    site.arity(args, 3)
+    i, n = match_shapes(site.vectors(args[:2]), site.span, site.diagnostics, "'refract'")
+    (eta,) = site.floats(args[2:])
+    if eta.type.shape != ():
+        raise EffectError(f"argument 3 of 'refract' must be a scalar, got {eta.type}", site.arg_spans[2])
+    d, s = site.diagnostics, site.span
+    cos = Call("dot", (n, i), FLOAT)
+    k = binary("-", Const(FLOAT, (1.0,)),
+               binary("*", binary("*", eta, eta, s, d), binary("-", Const(FLOAT, (1.0,)),
+                                                             binary("*", cos, cos, s, d), s, d), s, d), s, d)
+    bent = binary("-", binary("*", i, eta, s, d),
+                  binary("*", n, binary("+", binary("*", eta, cos, s, d), Call("sqrt", (k,), FLOAT), s, d), s, d),
+                  s, d)
+    return Select(binary("<", k, Const(FLOAT, (0.0,)), s, d), convert(Const(FLOAT, (0.0,)), i.type), bent)
+
+
+def _dst(site: CallSite, args: list[Expr]) -> Expr:
+    """dst(a, b) = (1, a.y * b.y, a.z, b.w), the distance vector of the D3D9 `dst` instruction."""
+    site.arity(args, 2)
+    a, b = site.vectors(args, 4)
+    y = binary("*", Index(a, 1, FLOAT), Index(b, 1, FLOAT), site.span, site.diagnostics)
+    return Construct(vec(4), (Const(FLOAT, (1.0,)), y, Index(a, 2, FLOAT), Index(b, 3, FLOAT)))
+
+
+def _to_ubyte4(site: CallSite, args: list[Expr]) -> Expr:
+    """D3DCOLORtoUBYTE4(c) = int4(c.zyxw * 255.001953): a D3DCOLOR read as bytes, in the order r, g, b, a."""
+    site.arity(args, 1)
+    (c,) = site.vectors(args, 4)
+    swapped = Construct(vec(4), (Index(c, 2, FLOAT), Index(c, 1, FLOAT), Index(c, 0, FLOAT), Index(c, 3, FLOAT)))
+    return convert(binary("*", swapped, Const(FLOAT, (255.001953,)), site.span, site.diagnostics), vec(4, "int"))
+
+
+def _determinant(site: CallSite, args: list[Expr]) -> Expr:
+    """The determinant of a square matrix, by cofactor expansion along the first row."""
+    site.arity(args, 1)
+    (m,) = site.floats(args, allow_matrix=True)
+    t = m.type
+    if not t.is_matrix or t.rows != t.cols:
+        raise EffectError(f"argument 1 of 'determinant' must be a square matrix, got {t}", site.arg_spans[0])
+    cells = [[Index(Index(m, r, vec(t.cols)), c, FLOAT) for c in range(t.cols)] for r in range(t.rows)]
+    d, s = site.diagnostics, site.span
+
+    def det(rows: list[list[Expr]]) -> Expr:
+        if len(rows) == 1:
+            return rows[0][0]
+        total: Expr | None = None
+        for c, cell in enumerate(rows[0]):
+            minor = det([row[:c] + row[c + 1:] for row in rows[1:]])
+            term = binary("*", cell, minor, s, d)
+            total = term if total is None else binary("-" if c % 2 else "+", total, term, s, d)
+        assert total is not None
+        return total
+
+    return det(cells)
+
+
+def lower_tex1d(site: CallSite, sampler: Var, coord: Expr) -> Sample:
+    """tex1D & co. read row v = 0.5 of the texture (a 1D texture is one row): (u) -> (u, 0.5), and
+    (u, _, _, w) -> (u, 0.5 w, 0, w) so that a projected read divides to v = 0.5 too."""
+    mode = SAMPLE_FUNCTIONS[site.name.replace("1D", "2D")]
+    check_numeric(coord, site.arg_spans[1], f"the coordinate of '{site.name}'")
+    coord = with_base(coord, "float")
+    half = Const(FLOAT, (0.5,))
+    if mode == "plain":
+        u = coord if coord.type.shape == () else Index(coord, 0, FLOAT)
+        return Sample(sampler, Construct(vec(2), (u, half)), mode)
+    if not coord.type.is_vector or coord.type.size < 4:
+        raise EffectError(f"the coordinate of '{site.name}' must be float4, got {coord.type}", site.arg_spans[1])
+    w = Index(coord, 3, FLOAT)
+    v = binary("*", half, w, site.span, site.diagnostics) if mode == "proj" else half
+    return Sample(sampler, Construct(vec(4), (Index(coord, 0, FLOAT), v, Const(FLOAT, (0.0,)), w)), mode)
+
+
+CHECKERS.update({
+    "degrees": _degrees, "radians": _radians, "log10": _log10, "round": _round, "ldexp": _ldexp,
+    "fwidth": _fwidth, "lit": _lit, "faceforward": _faceforward, "refract": _refract, "dst": _dst,
+    "D3DCOLORtoUBYTE4": _to_ubyte4, "determinant": _determinant,
+})
+TEX1D_FUNCTIONS = ("tex1D", "tex1Dproj", "tex1Dbias", "tex1Dlod")
+# HLSL functions ffpipe does not lower, each named with the reason at its call.
+REFUSED = {
+    **{f: "cube textures are not supported (2D textures only)" for f in
+       ("texCUBE", "texCUBEproj", "texCUBEbias", "texCUBElod", "texCUBEgrad")},
+    **{f: "volume textures are not supported (2D textures only)" for f in
+       ("tex3D", "tex3Dproj", "tex3Dbias", "tex3Dlod", "tex3Dgrad")},
+    "tex2Dgrad": "sampling with explicit gradients is not supported (use tex2D or tex2Dlod)",
+    "tex1Dgrad": "sampling with explicit gradients is not supported (use tex1D or tex1Dlod)",
+    "noise": "noise is available only to texture shaders compiled for tx_1_0, which ffpipe does not emulate",
+    "isnan": "isnan is not supported (D3D9 shader models have no defined NaN behaviour)",
+    "isinf": "isinf is not supported (D3D9 shader models have no defined infinity behaviour)",
+    "isfinite": "isfinite is not supported (D3D9 shader models have no defined NaN behaviour)",
+    "frexp": "frexp is not supported",
+}

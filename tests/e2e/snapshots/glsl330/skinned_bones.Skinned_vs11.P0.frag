@@ -1,0 +1,21 @@
+#version 330 core
+// ffpipe 0.1.0: fragment program 'ffp_fragment' of pass 'P0'
+// from skinned_bones.fx:70
+
+// Interpolated vertex outputs by semantic
+in vec4 v_COLOR0;  // COLOR0
+
+// The fragment colour (COLOR0), before the output merger
+layout(location = 0) out vec4 f_COLOR0;
+
+void main()
+{
+    vec4 l_cur = vec4(0.0);
+    f_COLOR0 = vec4(0.0);
+
+#line 74
+    // stage 0: ColorOp = SELECTARG1 (Diffuse)
+    // stage 0: AlphaOp = SELECTARG1 (Texture); no texture bound: SELECTARG1 (Current) [AlphaArg reads Texture]
+    l_cur = vec4(v_COLOR0.xyz, v_COLOR0.w);
+    f_COLOR0 = l_cur;
+}
