@@ -154,12 +154,13 @@ def test_every_intrinsic_has_a_glsl_spelling():
         "mul": (ref(V4), ref(M4)), "dot": (f3, f3), "cross": (f3, f3), "distance": (f3, f3),
         "max": (f3, f3), "min": (f3, f3), "clamp": (f3, f3, f3), "lerp": (f3, f3, f3), "pow": (f3, f3),
         "reflect": (f3, f3), "step": (f3, f3), "smoothstep": (f3, f3, f3), "fmod": (f3, f3),
-        "transpose": (ref(M4),), "any": (ref(BV3),), "all": (ref(BV3),),
+        "transpose": (ref(M4),), "any": (ref(BV3),), "all": (ref(BV3),), "atan2": (f3, f3),
     }
     results = {"mul": FLOAT4, "dot": FLOAT, "length": FLOAT, "distance": FLOAT, "transpose": FLOAT4X4,
                "any": BOOL, "all": BOOL}
     expected_name = {"mul": "u_M * u_v4", "saturate": "clamp(", "lerp": "mix(", "rsqrt": "inversesqrt(",
-                     "frac": "fract(", "fmod": "ffpipe_fmod(", "transpose": "transpose("}
+                     "frac": "fract(", "fmod": "ffpipe_fmod(", "transpose": "transpose(", "atan2": "atan(",
+                     "ddx": "dFdx(", "ddy": "-dFdy("}  # HLSL ddy runs down the screen, GL's dFdy up
     for func in INTRINSICS:
         text = p(call(func, results.get(func, FLOAT3), *args.get(func, (f3,))))
         assert text.startswith(expected_name.get(func, func + "(")), (func, text)

@@ -158,6 +158,14 @@ def test_select_per_component():
 
 
 INTRINSIC_CASES = [
+    ("acos", FLOAT2, (f(1, 0.5),), [[0, math.pi / 3]]),
+    ("asin", FLOAT2, (f(0, 0.5),), [[0, math.pi / 6]]),
+    ("atan", FLOAT, (f(1),), [math.pi / 4]),
+    ("atan2", FLOAT2, (f(1, -1), f(-1, 0)), [[3 * math.pi / 4, -math.pi / 2]]),  # atan2(y, x)
+    ("sinh", FLOAT, (f(1),), [(math.e - 1 / math.e) / 2]),
+    ("cosh", FLOAT, (f(1),), [(math.e + 1 / math.e) / 2]),
+    ("tanh", FLOAT, (f(1),), [(math.e - 1 / math.e) / (math.e + 1 / math.e)]),
+    ("trunc", FLOAT3, (f(-2.75, 2.75, -0.5),), [[-2, 2, 0]]),
     ("dot", FLOAT, (f(1, 2, 3), f(4, 5, 6)), [32.0]),
     ("cross", FLOAT3, (f(1, 0, 0), f(0, 1, 0)), [[0, 0, 1]]),
     ("normalize", FLOAT3, (f(3, 0, 4),), [[0.6, 0, 0.8]]),
@@ -211,8 +219,8 @@ def test_intrinsic_values(name, t, args, expected):
 def test_every_intrinsic_has_an_implementation():
     from ffpipe.back.numpy.intrinsics import INTRINSIC_IMPLS
 
-    assert set(ir.INTRINSICS) <= set(INTRINSIC_IMPLS)
-    tested = {c[0] for c in INTRINSIC_CASES} | {"transpose"}
+    assert set(ir.INTRINSICS) - set(ir.DERIVATIVES) <= set(INTRINSIC_IMPLS)  # ddx/ddy need the quads
+    tested = {c[0] for c in INTRINSIC_CASES} | {"transpose", *ir.DERIVATIVES}  # tests/front/test_fx_syntax.py
     assert set(ir.INTRINSICS) <= tested
 
 

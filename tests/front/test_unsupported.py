@@ -18,7 +18,8 @@ CASES = [
     ("    float4 q = p;\n    for (int i = 0; i < 300; i++) q += 1;\n    return q;", "for",
      "the loop runs more than 256 times (loops are unrolled)"),
     ("    continue;\n    return p;", "continue", "'continue' outside a loop"),
-    ("    return tex1Dgrad(S, p.x, 0, 0);", "tex1Dgrad", "unknown function 'tex1Dgrad'"),
+    ("    return asfloat(p);", "asfloat", "unknown function 'asfloat'"),
+    ("    return tex1Dgrad(S, p.x, 0, 0);", "tex1Dgrad", "'tex1Dgrad': sampling with explicit gradients"),
     ("    float4 m[2][2];\n    return p;", "[2];", "unexpected '['"),  # arrays of arrays
     ("    return asm;", "asm", "'asm': an asm block is a shader"),
 ]
