@@ -155,9 +155,9 @@ def _major_quad(a1: np.ndarray, b1: np.ndarray, a2: np.ndarray, b2: np.ndarray, 
     da = a1 - a2, db = b1 - b2.
 
     llvmpipe writes the two cases out separately; they agree after swapping x and y except in four places,
-    which `y_major` selects: the y-major end test accepts an intersection at 0, the "will draw" guesses and
-    the direction the line is turned to differ in sign (a y-major line is drawn downwards, in y-up
-    coordinates from its top end, an x-major line leftwards)."""
+    which `y_major` selects: the y-major end test accepts an intersection at 0, and the "will draw" guesses
+    and the way the line is turned differ in sign (after the turn an x-major line's first corner is at its
+    right end, a y-major line's at its bottom end, in GL's y-up window)."""
     with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
         slope = db / da
         a1d = (a1 - np.floor(a1)) - _HALF
