@@ -99,10 +99,21 @@ def targets(effect: Effect | None, options: RenderOptions) -> Iterator[Target]:
     yield from select(effect, options.technique, options.pass_name)
 
 
+def effect_info(effect: Effect, target: str = "glsl330") -> dict:
+    """What `ffpipe info --json` prints (ffpipe.info documents the shape)."""
+    from .info import effect_info as info
+
+    return info(effect, target)
+
+
 def compile_effect(effect: Effect, out_dir: str | Path, *, technique: str | None = None,
-                   pass_name: str | None = None, target: str = "glsl330") -> list[Path]:
-    """Write `<effect>.<technique>.<pass>.vert/.frag` for each selected pass; return the paths written."""
+                   pass_name: str | None = None, target: str = "glsl330", pass_info: bool = False) -> list[Path]:
+    """Write `<effect>.<technique>.<pass>.vert/.frag` for each selected pass, and with `pass_info` a `.json`
+    beside them (the pass's states, samplers and GLSL interface, see ffpipe.info); return the paths written."""
+    import json
+
     from .back.glsl import emit_pass
+    from .info import pass_file_info
 
     out = Path(out_dir)
     stem = Path(effect.path).stem
@@ -111,8 +122,11 @@ def compile_effect(effect: Effect, out_dir: str | Path, *, technique: str | None
         for p in passes:
             glsl = emit_pass(p, target)
             base = out / f"{stem}.{technique_label(effect, tech)}.{pass_label(tech, p)}"
-            shaders += [(base.with_name(base.name + ".vert"), glsl.vertex),
-                        (base.with_name(base.name + ".frag"), glsl.fragment)]
+            vert, frag = base.with_name(base.name + ".vert"), base.with_name(base.name + ".frag")
+            shaders += [(vert, glsl.vertex), (frag, glsl.fragment)]
+            if pass_info:
+                info = pass_file_info(effect, tech, p, target, (vert, frag))
+                shaders.append((base.with_name(base.name + ".json"), json.dumps(info, indent=2) + "\n"))
     out.mkdir(parents=True, exist_ok=True)
     for path, text in shaders:
         path.write_text(text)

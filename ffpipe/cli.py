@@ -153,9 +153,20 @@ def cmd_preprocess(args: argparse.Namespace, diag: Diagnostics) -> int:
 def cmd_compile(args: argparse.Namespace, diag: Diagnostics) -> int:
     effect = _load(args, diag)
     paths = api.compile_effect(effect, args.output, technique=args.technique, pass_name=args.pass_name,
-                               target=args.target)
+                               target=args.target, pass_info=True)
     for path in paths:
         print(path)
+    return EXIT_OK
+
+
+def cmd_info(args: argparse.Namespace, diag: Diagnostics) -> int:
+    from .info import info_text
+    from .load import load
+
+    # Invalid techniques are listed with their errors, so they are not also warned about.
+    effect = load(args.effect, diagnostics=diag, defines=_defines(args), include_dirs=args.include_dirs)
+    doc = api.effect_info(effect, args.target)
+    print(json.dumps(doc, indent=2) if args.json else info_text(doc))
     return EXIT_OK
 
 
@@ -301,6 +312,14 @@ def parser() -> argparse.ArgumentParser:
     _add_preprocessor_options(p)
     p.add_argument("-o", "--output", help="write the text to this file instead of standard output")
     p.set_defaults(run=cmd_preprocess)
+
+    p = sub.add_parser("info", help="list an effect's parameters, textures, samplers, techniques, passes, "
+                       "states and GLSL names")
+    p.add_argument("effect")
+    _add_preprocessor_options(p)
+    p.add_argument("--target", choices=api.TARGETS, default="glsl330", help="the GLSL the names are for")
+    p.add_argument("--json", action="store_true", help="print one JSON object (schema in docs/cli.md)")
+    p.set_defaults(run=cmd_info)
 
     p = sub.add_parser("render", help="render an effect to a PNG")
     _add_render_options(p)

@@ -283,6 +283,7 @@ class Program:
     locals: list[Var] = field(default_factory=list)
     body: list[Stmt] = field(default_factory=list)
     span: Span | None = None
+    profile: str | None = None  # the shader model it was compiled for (`vs_2_0`), as the effect wrote it
 
     def input(self, semantic: str) -> Var | None:
         return next((v for v in self.inputs if v.semantic == semantic), None)

@@ -20,13 +20,13 @@ def run(capsys, *argv):
     return code, out.out, out.err
 
 
-def test_compile_writes_one_pair_per_pass_and_prints_the_paths(capsys, tmp_path, velvet_path):
+def test_compile_writes_shaders_and_info_per_pass_and_prints_the_paths(capsys, tmp_path, velvet_path):
     code, out, err = run(capsys, "compile", velvet_path, "-o", tmp_path)
     assert code == 0, err
     paths = out.split()
     names = sorted(p.rsplit("/", 1)[-1] for p in paths)
     assert names == sorted(f"velvet.{t}.P0.{ext}" for t in ("SteelVelvet", "ColorOnly", "AlphaOnly")
-                           for ext in ("vert", "frag"))
+                           for ext in ("vert", "frag", "json"))
     frag = (tmp_path / "velvet.SteelVelvet.P0.frag").read_text()
     assert frag.startswith("#version 330 core")
     assert "MODULATE4X" in frag.upper()
@@ -38,7 +38,7 @@ def test_compile_for_gles(capsys, tmp_path, velvet_path):
                        "-o", tmp_path)
     assert code == 0
     assert (tmp_path / "velvet.ColorOnly.P0.vert").read_text().startswith("#version 300 es")
-    assert len(out.split()) == 2
+    assert len(out.split()) == 3  # .vert, .frag and the pass's .json
 
 
 def test_a_syntax_error_is_located_with_a_caret_and_exit_code_2(capsys, tmp_path):

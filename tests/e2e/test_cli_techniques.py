@@ -46,7 +46,7 @@ def test_compile_over_all_techniques_writes_the_valid_ones_and_exits_0(tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert "fb.fx: warning: technique 'Best' is invalid: fb.fx:3:57:" in proc.stderr
     assert sorted(p.name for p in (tmp_path / "glsl").iterdir()) == [
-        "fb.Fallback.P.frag", "fb.Fallback.P.vert"]
+        "fb.Fallback.P.frag", "fb.Fallback.P.json", "fb.Fallback.P.vert"]
     assert _ffpipe(tmp_path, "compile", "fb.fx", "-t", "Best", "-o", "glsl").returncode == 2
 
 

@@ -6,7 +6,6 @@ from __future__ import annotations
 import subprocess
 import sys
 
-import dds_kit as K
 import numpy as np
 import pytest
 from PIL import Image
@@ -17,6 +16,7 @@ from ffpipe.scene.bind import UniformBinder, check_binds
 from ffpipe.scene.camera import SceneMatrices
 from ffpipe.scene.semantics import SceneContext
 from ffpipe.scene.textures import find_image, image_source, placeholder_texels, resolve_textures, sampler_indices
+from tests import dds_kit as K
 
 STAGE_FX = """texture Base < string ResourceName = "{name}"; >;
 technique T {{ pass P {{ Texture[0] = <Base>; ColorOp[0] = SelectArg1; ColorArg1[0] = Texture; }} }}

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import io
 
-import dds_kit as K
 import numpy as np
 import pytest
 from PIL import Image
@@ -13,6 +12,7 @@ from PIL import Image
 from ffpipe.dds import DdsError, read_dds, widen
 from ffpipe.diagnostics import UsageError
 from ffpipe.imageio import load_texture_file
+from tests import dds_kit as K
 
 # One DXT1 block, four-colour mode: c0 = 0xF800 (red 31,0,0) > c1 = 0x001F (blue 0,0,31).
 # Endpoints widen to (255, 0, 0) and (0, 0, 255); c2 = (2*c0 + c1) // 3 = (510//3, 0, 255//3) = (170, 0, 85),

@@ -314,7 +314,9 @@ class EffectLowerer:
                 f"unknown function '{sv.entry}' in compile" + suggest(sv.entry, self.env.functions),
                 sv.entry_span,
             )
-        return self._program(stage, fn, sv.args, sv.span)
+        program = self._program(stage, fn, sv.args, sv.span)
+        program.profile = profile
+        return program
 
     def _assemble(self, state: str, block: ast.AsmBlock) -> AsmShader:
         """A shader written in D3D9 assembly (`asm { ... }`), checked now and lowered per pass (front/asm)."""
