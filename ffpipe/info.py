@@ -30,7 +30,8 @@ RENDER_FIELDS = {
     "color_write": ("ColorWriteEnable", "COLORWRITE"), "point_size": ("PointSize", None),
     "point_size_min": ("PointSize_Min", None), "point_size_max": ("PointSize_Max", None),
     "point_sprite": ("PointSpriteEnable", None), "flat_shading": ("ShadeMode", None),
-}
+    "fill_mode": ("FillMode", "FILL"),
+}  # a RenderState field missing here is listed under its own name
 # SamplerState field -> (D3D9 sampler state, enum table or None).
 SAMPLER_FIELDS = {
     "min_filter": ("MinFilter", "TEXF"), "mag_filter": ("MagFilter", "TEXF"), "mip_filter": ("MipFilter", "TEXF"),

@@ -70,12 +70,13 @@ MAIN_P0 = {
                "AlphaBlendEnable": "TRUE", "SrcBlend": "SRCALPHA", "DestBlend": "INVSRCALPHA", "CullMode": "NONE",
                "ZWriteEnable": "FALSE"},
     # The output merger as drawn: the pass's states over the D3D9 defaults (ZEnable TRUE, ZFunc LESSEQUAL,
-    # BlendOp ADD, BlendFactor white, all four colour channels written, point size 1 in [1, 64]).
+    # BlendOp ADD, BlendFactor white, all four colour channels written, point size 1 in [1, 64], Gouraud
+    # shading, solid fill).
     "render": {"CullMode": "NONE", "ZEnable": "TRUE", "ZWriteEnable": "FALSE", "ZFunc": "LESSEQUAL",
                "AlphaBlendEnable": "TRUE", "SrcBlend": "SRCALPHA", "DestBlend": "INVSRCALPHA", "BlendOp": "ADD",
                "BlendFactor": [1.0, 1.0, 1.0, 1.0], "ColorWriteEnable": "RED | GREEN | BLUE | ALPHA",
                "PointSize": 1.0, "PointSize_Min": 1.0, "PointSize_Max": 64.0, "PointSpriteEnable": "FALSE",
-               "ShadeMode": "GOURAUD"},
+               "ShadeMode": "GOURAUD", "FillMode": "SOLID"},
     "vertex_shader": {"kind": "compiled", "profile": "vs_2_0", "entry": "VS",
                       "inputs": [{"semantic": "POSITION0", "type": "float4"},
                                  {"semantic": "TEXCOORD0", "type": "float2"}],
