@@ -24,7 +24,7 @@ VS_CASES = [
     ("dp3 r0, v1, v2", (-2.5,) * 4),  # 0.5*2 - 2*0.25 - 3*1 = 1 - 0.5 - 3
     ("dp4 r0, v1, v2", (-0.5,) * 4),  # -2.5 + 4*0.5
     ("rcp r0, v2.y", (4,) * 4),  # 1 / 0.25
-    ("rcp r0, v1", (0.25,) * 4),  # no swizzle: the w component, 1 / 4
+    ("rcp r0, v1", (2,) * 4),  # no swizzle: the x component, 1 / 0.5
     ("rsq r0, v1.w", (0.5,) * 4),  # 1 / sqrt(4)
     ("rsq r0, v1.y", (1 / math.sqrt(2),) * 4),  # of |-2|
     ("min r0, v1, v2", (0.5, -2, -1, 0.5)),
@@ -67,9 +67,9 @@ def test_vertex_instruction(body, want):
 
 @pytest.mark.parametrize(("body", "want"), [
     # expp (vs_1_1): (2^floor(w), frac(w), 2^w, 1) for w = 2.5
-    ("def c0, 0, 0, 0, 2.5\nexpp r0, c0", (4, 0.5, 2 ** 2.5, 1)),
+    ("def c0, 0, 0, 0, 2.5\nexpp r0, c0.w", (4, 0.5, 2 ** 2.5, 1)),
     # logp (vs_1_1): (floor(log2 |w|), |w| / 2^floor(log2 |w|), log2 |w|, 1) for w = 10
-    ("def c0, 0, 0, 0, 10\nlogp r0, c0", (3, 1.25, math.log2(10), 1)),
+    ("def c0, 0, 0, 0, 10\nlogp r0, c0.w", (3, 1.25, math.log2(10), 1)),
     # lit: (1, max(x, 0), x > 0 and y > 0 ? y^w : 0, 1)
     ("def c0, 0.5, 0.25, 0, 2\nlit r0, c0", (1, 0.5, 0.0625, 1)),
     ("def c0, -0.5, 0.25, 0, 2\nlit r0, c0", (1, 0, 0, 1)),

@@ -4,9 +4,9 @@ what it computes as IR.
 Arithmetic formulas take the lowering context (`lower.Lowering`) and return the float4 value written to
 the destination; the context applies write mask, instruction modifiers, ps_1_x's range and predication.
 `src(i)` is source i as float4 with its swizzle and source modifiers applied. A formula of a scalar
-instruction reads the source's w component, which with the replicate swizzle D3D9 asks for (`.x`) is that
-component, and without one is `.w`, as DirectX 8 did. Instructions without a formula are declarations,
-texture reads that need stage data, or flow control, which `lower.py` handles by `kind`.
+instruction reads the first component of the swizzled source: with the replicate swizzle D3D9 asks
+for (`.w`) that component, and without a swizzle `.x`, as the D3D9 reference says. Instructions without
+a formula are declarations, texture kills or flow control, which `lower.py` handles by `kind`.
 """
 
 from __future__ import annotations
@@ -89,6 +89,11 @@ def _w(v: Expr) -> Expr:
     return pick(v, (3,))
 
 
+def _scalar(v: Expr) -> Expr:
+    """The scalar a scalar instruction reads: the first component of its swizzled source."""
+    return pick(v, (0,))
+
+
 def _xyz(v: Expr) -> Expr:
     return b.swz(v, "xyz")
 
@@ -129,7 +134,7 @@ def _dot4(a: Expr, c: Expr) -> Expr:
 
 
 def _expp(c: Lowering) -> Expr:
-    w = _w(c.src(0))
+    w = _scalar(c.src(0))
     if c.profile.family != "vs_1":
         return _rep(b.call("exp2", w))
     whole = b.call("floor", w)
@@ -137,7 +142,7 @@ def _expp(c: Lowering) -> Expr:
 
 
 def _logp(c: Lowering) -> Expr:
-    v = b.call("abs", _w(c.src(0)))
+    v = b.call("abs", _scalar(c.src(0)))
     if c.profile.family != "vs_1":
         return _rep(b.call("log2", v))
     exponent = b.call("floor", b.call("log2", v))
@@ -159,7 +164,7 @@ def _cnd(c: Lowering) -> Expr:
 
 
 def _sincos(c: Lowering) -> Expr:
-    a = _w(c.src(0))
+    a = _scalar(c.src(0))
     return _f4(b.call("cos", a), b.call("sin", a), 0.0, 0.0)
 
 
@@ -302,15 +307,15 @@ INSTRUCTIONS: dict[str, OpDef] = _ops(
     OpDef("mad", 4, ALL, lambda c: b.add(b.mul(c.src(0), c.src(1)), c.src(2))),
     OpDef("dp3", 3, ALL, lambda c: _rep(_dot3(c.src(0), c.src(1)))),
     OpDef("dp4", 3, VS | PS12_ON, lambda c: _rep(b.dot(c.src(0), c.src(1)))),
-    OpDef("rcp", 2, VS | PS2, lambda c: _rep(b.div(1.0, _w(c.src(0))))),
-    OpDef("rsq", 2, VS | PS2, lambda c: _rep(b.call("rsqrt", b.call("abs", _w(c.src(0)))))),
+    OpDef("rcp", 2, VS | PS2, lambda c: _rep(b.div(1.0, _scalar(c.src(0))))),
+    OpDef("rsq", 2, VS | PS2, lambda c: _rep(b.call("rsqrt", b.call("abs", _scalar(c.src(0)))))),
     OpDef("min", 3, VS | PS2, lambda c: b.call("min", c.src(0), c.src(1))),
     OpDef("max", 3, VS | PS2, lambda c: b.call("max", c.src(0), c.src(1))),
     OpDef("slt", 3, VS, lambda c: _select(_cmp("<", c.src(0), c.src(1)), 1.0, 0.0)),
     OpDef("sge", 3, VS, lambda c: _select(_cmp(">=", c.src(0), c.src(1)), 1.0, 0.0)),
-    OpDef("exp", 2, VS | PS2, lambda c: _rep(b.call("exp2", _w(c.src(0))))),
+    OpDef("exp", 2, VS | PS2, lambda c: _rep(b.call("exp2", _scalar(c.src(0))))),
     OpDef("expp", 2, VS, _expp),
-    OpDef("log", 2, VS | PS2, lambda c: _rep(b.call("log2", b.call("abs", _w(c.src(0)))))),
+    OpDef("log", 2, VS | PS2, lambda c: _rep(b.call("log2", b.call("abs", _scalar(c.src(0)))))),
     OpDef("logp", 2, VS, _logp),
     OpDef("lit", 2, VS, _lit),
     OpDef("dst", 3, VS, lambda c: _f4(1.0, b.mul(_y(c.src(0)), _y(c.src(1))), _z(c.src(0)), _w(c.src(1)))),
@@ -322,14 +327,15 @@ INSTRUCTIONS: dict[str, OpDef] = _ops(
     OpDef("m3x2", 3, VS | PS2, _matrix(2, _dot3), mask="xy"),
     OpDef("abs", 2, VS2 | PS2, lambda c: b.call("abs", c.src(0))),
     OpDef("nrm", 2, VS2 | PS2, _nrm),
-    OpDef("pow", 3, VS2 | PS2, lambda c: _rep(b.call("pow", b.call("abs", _w(c.src(0))), _w(c.src(1))))),
+    OpDef("pow", 3, VS2 | PS2,
+          lambda c: _rep(b.call("pow", b.call("abs", _scalar(c.src(0))), _scalar(c.src(1))))),
     OpDef("crs", 3, VS2 | PS2, _crs, mask="xyz"),
     OpDef("sincos", _SINCOS, VS2 | PS2, _sincos, mask="xy"),
     OpDef("lrp", 4, VS2 | PS, lambda c: b.add(b.mul(c.src(0), b.sub(c.src(1), c.src(2))), c.src(2))),
     OpDef("cmp", 4, PS12_ON, lambda c: _select(_cmp(">=", c.src(0), 0.0), c.src(1), c.src(2))),
     OpDef("cnd", 4, PS1, _cnd),
     OpDef("dp2add", 4, PS2,
-          lambda c: _rep(b.add(b.dot(b.swz(c.src(0), "xy"), b.swz(c.src(1), "xy")), _w(c.src(2))))),
+          lambda c: _rep(b.add(b.dot(b.swz(c.src(0), "xy"), b.swz(c.src(1), "xy")), _scalar(c.src(2))))),
     OpDef("sgn", 4, VS2X, lambda c: b.call("sign", c.src(0))),
     OpDef("mova", 2, VS2, lambda c: b.call("floor", b.add(c.src(0), 0.5))),
     OpDef("nop", 0, ALL, kind=NOP, dest=False),

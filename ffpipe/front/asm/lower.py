@@ -193,14 +193,14 @@ class Lowering:
     def condition(self, ins: Instruction) -> Expr:
         """The scalar bool of `if_comp a, b` / `break_comp a, b` / a predicate operand `p0.x`."""
         if ins.modifiers and ins.modifiers[0] in COMPARISONS and len(ins.operands) == 2:
-            a = b.comp(self.read(ins.operands[0]), 3)
-            c = b.comp(self.read(ins.operands[1]), 3)
+            a = pick(self.read(ins.operands[0]), (0,))
+            c = pick(self.read(ins.operands[1]), (0,))
             return b.binary(COMPARISONS[ins.modifiers[0]], a, c)
         operand = ins.operands[-1]
         if operand.register is None or operand.register.kind != "p":
             raise EffectError(f"'{ins.opcode}' takes a comparison (_gt, _lt, ...) or a predicate p0.x",
                               operand.span)
-        value = b.comp(self.predicate(), read_swizzle(operand)[3])
+        value = b.comp(self.predicate(), read_swizzle(operand)[0])
         return Unary("!", value, BOOL) if operand.invert else value
 
     def loop_block(self, item: LoopBlock) -> None:
