@@ -427,3 +427,14 @@ def test_tex1d_reads_the_middle_row():
     evaluate(program, {"TEXCOORD0": np.array([[0.25, 9, 9, 2.0]], np.float32)}, {}, {"S": sampler})
     # tex1D(u) is (u, 0.5); tex1Dproj (u, _, _, w) is (u, 0.5 w, 0, w), which divides to (u / w, 0.5)
     assert seen == [("plain", [0.25, 0.5]), ("proj", [0.25, 1.0, 0.0, 2.0])]
+
+
+def test_remainder_keeps_the_sign_of_the_dividend():
+    text = effect_with("int N = 7;", (
+        "    int k = 0;\n"
+        "    for (int i = 0; i < 6; i++) { if (i % 2 == 1) continue; k += i; }\n"   # 0 + 2 + 4
+        "    float f = p.x * 22;\n"                                                 # 5.5
+        "    f %= 2;\n"                                                             # fmod(5.5, 2) = 1.5
+        "    c = float4(k, f, N % 4, -N % 4);"))                                    # 7 % 4 = 3, -7 % 4 = -3
+    assert color(text) == [6.0, 1.5, 3.0, -3.0]
+    assert color(effect_with("", "    c.x = -5.5 % 2;"))[0] == -1.5  # folded: fmod(-5.5, 2)

@@ -11,7 +11,7 @@ import math
 import operator
 
 from ...diagnostics import Diagnostics, EffectError, Span
-from ...ir.nodes import Binary, Const, Convert, Expr, Index, Unary, reshape_allowed
+from ...ir.nodes import Binary, Call, Const, Convert, Expr, Index, Unary, reshape_allowed
 from ...ir.types import BOOL, Type
 
 ARITHMETIC = ("+", "-", "*", "/")
@@ -143,6 +143,8 @@ def binary(op: str, left: Expr, right: Expr, span: Span, diagnostics: Diagnostic
     """A typed Binary with HLSL's promotions, folded when both sides are constants."""
     for side in (left, right):
         check_numeric(side, span, f"'{op}'")
+    if op == "%":
+        return _remainder(left, right, span, diagnostics)
     base = "bool" if op in LOGIC else arithmetic_base(left.type, right.type)
     left, right = with_base(left, base), with_base(right, base)
     left, right = match_shapes([left, right], span, diagnostics, f"'{op}'")
@@ -157,6 +159,20 @@ def binary(op: str, left: Expr, right: Expr, span: Span, diagnostics: Diagnostic
             if isinstance(known, Const):
                 return other if bool(known.value[0]) == (op == "&&") else known
     return Binary(op, left, right, result)
+
+
+def _remainder(left: Expr, right: Expr, span: Span, diagnostics: Diagnostics) -> Expr:
+    """`a % b` with the sign of a, as in C: fmod for floats, a - trunc(a / b) * b for ints."""
+    if arithmetic_base(left.type, right.type) == "float":
+        left, right = match_shapes([with_base(left, "float"), with_base(right, "float")], span, diagnostics,
+                                   "'%'", broadcast=True)
+        if isinstance(left, Const) and isinstance(right, Const) and all(v != 0 for v in right.value):
+            return Const(left.type, tuple(math.fmod(x, y) for x, y in
+                                          zip(left.value, right.value * (len(left.value) // len(right.value)),
+                                              strict=True)))
+        return Call("fmod", (left, right), left.type)
+    quotient = binary("/", left, right, span, diagnostics)
+    return binary("-", left, binary("*", quotient, right, span, diagnostics), span, diagnostics)
 
 
 # How a constant operand pair folds, per component (division is special: see _fold_binary).
