@@ -438,3 +438,15 @@ def test_remainder_keeps_the_sign_of_the_dividend():
         "    c = float4(k, f, N % 4, -N % 4);"))                                    # 7 % 4 = 3, -7 % 4 = -3
     assert color(text) == [6.0, 1.5, 3.0, -3.0]
     assert color(effect_with("", "    c.x = -5.5 % 2;"))[0] == -1.5  # folded: fmod(-5.5, 2)
+
+
+def test_static_globals_may_be_computed_and_written():
+    text = effect_with(
+        "static const float3 L = normalize(float3(0, 3, 4));\n"   # (0, 0.6, 0.8), computed in the program
+        "static float Count = 1;\n"                               # written by the shader: its own copy
+        "static const float K = 2;\n"
+        "void bump() { Count += K; }\n",
+        "    bump();\n    bump();\n"                               # 1 + 2 + 2
+        "    c = float4(L, Count);")
+    assert color(text) == pytest.approx([0.0, 0.6, 0.8, 5.0])
+    assert "cannot assign to constant 'K'" in error(effect_with("static const float K = 2;", "    K = 3;"))

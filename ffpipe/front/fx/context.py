@@ -22,6 +22,10 @@ class GlobalEnv:
     functions: dict[str, ast.FunctionDef] = field(default_factory=dict)
     parameters: dict[str, Parameter] = field(default_factory=dict)
     statics: dict[str, Const] = field(default_factory=dict)
+    # `static` globals whose initializer is not a constant: evaluated at the start of each program that reads
+    # them (type, initializer); and the `static const` ones, which cannot be assigned.
+    static_exprs: dict[str, tuple[Type, ast.Expr]] = field(default_factory=dict)
+    static_consts: set[str] = field(default_factory=set)
     samplers: set[str] = field(default_factory=set)
     textures: set[str] = field(default_factory=set)
     others: set[str] = field(default_factory=set)  # declared names that are not values (string parameters)
@@ -47,7 +51,8 @@ class GlobalEnv:
         return t
 
     def global_names(self) -> set[str]:
-        return {*self.parameters, *self.statics, *self.samplers, *self.textures, *self.functions, *self.others}
+        return {*self.parameters, *self.statics, *self.static_exprs, *self.samplers, *self.textures,
+                *self.functions, *self.others}
 
 
 class Scope:
@@ -116,6 +121,7 @@ class ProgramBuilder:
         self.consts: set[int] = set()
         self.call_stack: list[str] = []
         self.constant_arrays: dict[int, Var] = {}
+        self.statics: dict[str, Var] = {}  # `static` globals this program writes or computes, as locals
         self.known: dict[int, Const] = {}
         self.speculated: list[set[int]] = []
         self.continue_flags: set[int] = set()  # cleared at each iteration, so never speculated on

@@ -173,6 +173,10 @@ class ExpressionLowerer(LowererBase, ABC):
         if bound is not None:
             return bound
         env = self.env
+        if self.b is not None and (node.name in self.b.statics or node.name in env.static_exprs):
+            local = self.static_local(node.name, node.span)
+            known = self.b.known_value(local)
+            return known if known is not None else Ref(local)
         if node.name in env.statics:
             return env.statics[node.name]
         if node.name in env.parameters:
@@ -189,6 +193,37 @@ class ExpressionLowerer(LowererBase, ABC):
             raise EffectError(f"'{node.name}' is a function; call it with ()", node.span)
         choices = [*scope.visible(), *env.statics, *env.parameters, *env.samplers]
         raise EffectError(f"undefined identifier '{node.name}'" + suggest(node.name, choices), node.span)
+
+    def static_local(self, name: str, span: Span) -> Var:
+        """The program's own copy of a `static` global (one it writes, or whose initializer is computed),
+        filled at the start of the program with the global's initial value."""
+        b = self._builder(span)
+        if name not in b.statics:
+            if name in self.env.static_exprs:
+                t, init = self.env.static_exprs[name]
+            else:
+                t, init = self.env.statics[name].type, None
+            local = b.var(name, t, ir.LOCAL, span)
+            with b.nested() as body:
+                value = self.env.statics[name] if init is None else self.storage_value(init, Scope(), None)
+                if t.is_array:
+                    self._store_array(local, value, span)
+                else:
+                    value = coerce(value, t, span, self.diagnostics, f"the initializer of '{name}'")
+                    b.emit(ir.Assign(local, value, None, span))
+            b.program.body[0:0] = body
+            if len(body) == 1 and isinstance(value, Const) and not t.is_array:
+                b.known[id(local)] = value
+            b.statics[name] = local
+        return b.statics[name]
+
+    def _store_array(self, local: Var, value: Expr, span: Span) -> None:
+        size = local.type.element.size
+        if not isinstance(value, Const) or value.type != local.type:
+            raise EffectError(f"the initializer of static array '{local.name}' must be a constant", span)
+        for k in range(local.type.length or 0):
+            self._builder(span).emit(ir.Assign(local, Const(local.type.element, value.value[k * size:(k + 1) * size]),
+                                               None, span, Const(INT, (float(k),))))
 
     def _member(self, node: ast.Member, scope: Scope, ctx: InlineFrame | None) -> Value:
         base = self._need(self.expr(node.base, scope, ctx), node.base.span)

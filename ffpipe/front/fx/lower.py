@@ -149,11 +149,19 @@ class EffectLowerer:
         if isinstance(item.init, ast.SamplerBlock):
             raise EffectError(f"sampler_state initializes a sampler, not {t}", item.init.span)
         init = None
-        if item.init is not None:
-            init = self.consts.constant(item.init, t, f"the initializer of '{item.name}'")
         if "static" in item.storage:
+            if "const" in item.storage:
+                self.env.static_consts.add(item.name)
+            try:
+                init = self.consts.constant(item.init, t, f"the initializer of '{item.name}'") if item.init else None
+            except EffectError:  # computed (normalize(...)): each program that reads it evaluates it first
+                assert item.init is not None
+                self.env.static_exprs[item.name] = (t, item.init)
+                return None
             self.env.statics[item.name] = init if init is not None else zero_value(t)
             return None
+        if item.init is not None:
+            init = self.consts.constant(item.init, t, f"the initializer of '{item.name}'")
         param = Parameter(
             item.name,
             t,

@@ -72,6 +72,10 @@ class AssignmentLowerer(ExpressionLowerer):
                 if self.b is not None and id(bound) in self.b.consts:
                     raise EffectError(f"cannot assign to const '{node.name}'", node.span)
                 return LTarget(bound, None)
+            env = self.env
+            if bound is None and node.name not in env.static_consts and (
+                    node.name in env.statics or node.name in env.static_exprs):
+                return LTarget(self.static_local(node.name, node.span), None)  # a static global the program writes
             if bound is None and node.name not in self.env.global_names():
                 raise EffectError(
                     f"undefined identifier '{node.name}'" + suggest(node.name, scope.visible()), node.span
