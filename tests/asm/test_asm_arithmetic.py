@@ -106,11 +106,13 @@ def test_relative_constant_through_mova_rounds_to_nearest():
     close(vs(body), (3, 3, 3, 3))
 
 
-def test_relative_constant_through_vs_1_1_mov_floors():
-    # vs_1_1 writes a0 with mov, which floors: 1.6 -> 1, so c[a0.x + 1] is c2.
-    body = "def c1, 1, 1, 1, 1\ndef c2, 2, 2, 2, 2\ndef c3, 3, 3, 3, 3\ndef c8, 1.6, 0, 0, 0\n" \
-           "mov a0.x, c8.x\nmov r0, c[a0.x + 1]"
-    close(vs(body, "vs_1_1"), (2, 2, 2, 2))
+def test_relative_constant_through_vs_1_1_mov_rounds_to_nearest():
+    # vs_1_1 writes a0 with mov, which rounds too: 1.4 -> 1, so c[a0.x + 1] is c2; -0.5 rounds away from
+    # zero to -1, so c[a0.x + 3] is c2 as well.
+    body = "def c1, 1, 1, 1, 1\ndef c2, 2, 2, 2, 2\ndef c3, 3, 3, 3, 3\ndef c8, 1.4, -0.5, 0, 0\n" \
+           "mov a0.x, c8.{comp}\nmov r0, c[a0.x + {offset}]"
+    close(vs(body.format(comp="x", offset=1), "vs_1_1"), (2, 2, 2, 2))
+    close(vs(body.format(comp="y", offset=3), "vs_1_1"), (2, 2, 2, 2))
 
 
 def test_swizzles_replicate_and_repeat_the_last_component():

@@ -337,7 +337,7 @@ INSTRUCTIONS: dict[str, OpDef] = _ops(
     OpDef("dp2add", 4, PS2,
           lambda c: _rep(b.add(b.dot(b.swz(c.src(0), "xy"), b.swz(c.src(1), "xy")), _scalar(c.src(2))))),
     OpDef("sgn", 4, VS2X, lambda c: b.call("sign", c.src(0))),
-    OpDef("mova", 2, VS2, lambda c: b.call("floor", b.add(c.src(0), 0.5))),
+    OpDef("mova", 2, VS2, lambda c: c.src(0)),  # the write to a0 rounds
     OpDef("nop", 0, ALL, kind=NOP, dest=False),
     OpDef("dsx", 2, frozenset({"ps_2x", "ps_3"}), refused="derivative instructions (dsx, dsy) are not supported"),
     OpDef("dsy", 2, frozenset({"ps_2x", "ps_3"}), refused="derivative instructions (dsx, dsy) are not supported"),

@@ -553,8 +553,8 @@ class Lowering:
         if "sat" in ins.modifiers:
             value = b.sat(value)
         if reg.kind == "a":
-            if self.profile.family == "vs_1":
-                value = b.call("floor", value)
+            # mova, and vs_1_1's mov to a0, round to the nearest integer (halves away from zero).
+            value = b.mul(b.call("sign", value), b.call("floor", b.add(b.call("abs", value), 0.5)))
             self.assign(ins, self.temp("a", 0), value, mask)
             return
         if self.profile.pixel1 and reg.kind in ("r", "t"):
