@@ -178,3 +178,9 @@ def test_the_code_of_a_yaml_effect_is_preprocessed_with_defines_and_includes(tmp
     # Positions are those of the YAML file: 'Tiling' on line 4, column 9 (two spaces of indent, 'float ').
     span = doubled.parameters["Tiling"].span
     assert (span.path, span.line, span.col) == (str(effect_file), 4, 9)
+
+
+def test_an_include_dir_written_with_backslashes(tmp_path):
+    write(tmp_path / "inc" / "common" / "c.fxh", "float c;\n")
+    main = write(tmp_path / "main.fx", '#include "c.fxh"\n')
+    assert params(main, include_dirs=[f"{tmp_path}\\inc\\common"]) == ["c"]

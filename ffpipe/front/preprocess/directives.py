@@ -76,6 +76,8 @@ class _File:
 
 
 class Preprocessor:
+    """One run: the macros (the `-D` ones first), the files open, and the output being laid out."""
+
     def __init__(self, defines: Mapping[str, str] | None = None, include_dirs: Sequence[str | Path] = (),
                  diagnostics: Diagnostics | None = None):
         self.macros: dict = {}

@@ -4,9 +4,9 @@
 2. the folders of the files that included that one, innermost first,
 3. the `-I` folders, in the order given.
 
-`"file"` and `<file>` search the same way, and `\\` is a path separator. When no name matches exactly, a file
-whose name differs only in letter case is taken (effects written on Windows often spell names loosely), and the
-caller warns.
+`"file"` and `<file>` search the same way, and `\\` is a path separator (in `-I` folders too). When no name
+matches exactly, a file whose name differs only in letter case is taken (effects written on Windows often
+spell names loosely), and the caller warns.
 """
 
 from __future__ import annotations
@@ -31,8 +31,9 @@ def search_folders(includers: Sequence[str], include_dirs: Sequence[str]) -> lis
         if folder not in folders:
             folders.append(folder)
     for folder in include_dirs:
-        if str(folder) not in folders:
-            folders.append(str(folder))
+        name = str(folder) if os.path.isdir(str(folder)) else str(folder).replace("\\", "/")  # -I inc\common
+        if name not in folders:
+            folders.append(name)
     return folders
 
 
