@@ -37,17 +37,25 @@ SETUP = (
 )
 
 
+STAGES_PART, VERTEX_PART = "stages", "vertex"
+
+
 @dataclass(frozen=True)
 class Case:
-    """`name` is unique; `group` is what the summary table counts it under (e.g. 'ColorOp MODULATE')."""
+    """`name` is unique; `group` is what the summary table counts it under (e.g. 'ColorOp MODULATE');
+    `part` the pipeline half it tests: the texture stages (scene.py) or the vertex stage (vertex_scene.py).
+    """
 
     name: str
     group: str
     states: tuple[str, ...]
+    part: str = STAGES_PART
+    projection: str = ""  # vertex cases: ORTHO or PERSPECTIVE (the batch puts each tile on its pixels)
 
     def batch_key(self) -> tuple[str, ...]:
-        """States that must agree among cases drawn in one batch (texture bindings, bump constants)."""
-        return tuple(s for s in self.states if s.startswith(("Texture[", "BumpEnv")))
+        """What must agree among cases drawn in one batch: the part, the projection kind (the tiles' geometry
+        depends on it), texture bindings and bump constants."""
+        return (self.part, self.projection, *(s for s in self.states if s.startswith(("Texture[", "BumpEnv"))))
 
 
 def textures_for(ops_by_stage: dict[int, str]) -> list[str]:
@@ -133,10 +141,15 @@ def chain_cases(seed: int = 0) -> list[Case]:
 
 
 def default_sweep(quick: bool = False) -> list[Case]:
-    """The default sweep; `quick` keeps one argument variant in seven and a tenth of the chains."""
+    """The default sweep: the texture stages, then the vertex stage; `quick` keeps one argument variant in
+    seven, a tenth of the chains and a fifth of the vertex cases."""
+    from .vertex_cases import vertex_cases
+
     cases = single_op_cases()
     chains = chain_cases()
+    vertex = vertex_cases()
     if quick:
         cases = cases[::7]
         chains = chains[::10]
-    return cases + chains
+        vertex = vertex[::5]
+    return cases + chains + vertex

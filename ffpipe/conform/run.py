@@ -12,8 +12,8 @@ import numpy as np
 from ..diagnostics import Diagnostics
 from ..frame import Backend
 from . import scene
-from .batch import TILE, build_batch
-from .cases import Case
+from .batch import TILE, batch_effect_text, build_batch, tile_scene_text
+from .cases import STAGES_PART, Case
 
 DEFAULT_THRESHOLD = 1  # every input is an exact byte, so only float rounding may differ
 BATCH_SIZE = 96
@@ -65,8 +65,11 @@ class SweepResult:
 
 
 def reproduce_command(path: Path | None) -> str:
+    """The command that draws a written case (an effect on the quad, or a vertex case's scene file)."""
     if path is None:
         return ""
+    if path.suffix == ".yaml":
+        return f"ffpipe verify --scene {path} --threshold {DEFAULT_THRESHOLD}"
     return f"ffpipe verify {path} --mesh quad --size {TILE}x{TILE} --threshold {DEFAULT_THRESHOLD}"
 
 
@@ -104,11 +107,18 @@ def run_sweep(cases: list[Case], gpu: Backend, interp: Backend, *, progress: boo
 
 
 def write_case(case: Case, out_dir: Path) -> Path:
-    """The case as a standalone effect file (the one-line command in the report renders it)."""
+    """The case as a standalone effect file, and for a vertex case a scene file that draws its tile alone;
+    the path the one-line command in the report renders."""
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / f"{case.name.replace('|', '_').replace('=', '_')}.fx"
-    path.write_text(scene.effect_text(list(case.states), f"conform case {case.name} ({case.group})"))
-    return path
+    title = f"conform case {case.name} ({case.group})"
+    if case.part == STAGES_PART:
+        path.write_text(scene.effect_text(list(case.states), title))
+        return path
+    path.write_text(f"// {title}\n" + batch_effect_text([case]))
+    scene_path = path.with_suffix(".scene.yaml")
+    scene_path.write_text(tile_scene_text(case, path.name))
+    return scene_path
 
 
 def summary_table(sweep: SweepResult) -> str:
