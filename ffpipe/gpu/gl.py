@@ -1,6 +1,6 @@
 """The few raw GL entry points moderngl does not wrap (mirror address modes, LOD state, blend colour, the
-point-sprite coordinate origin), loaded through eglGetProcAddress so they dispatch to the current EGL
-context."""
+point-sprite coordinate origin, the point polygon mode), loaded through eglGetProcAddress so they dispatch
+to the current EGL context."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ TEXTURE_MIN_LOD, TEXTURE_MAX_LOD = 0x813A, 0x813B
 TEXTURE_BASE_LEVEL, TEXTURE_MAX_LEVEL = 0x813C, 0x813D
 TEXTURE_LOD_BIAS = 0x8501
 POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT = 0x8CA0, 0x8CA2
+FRONT_AND_BACK, POINT, LINE, FILL = 0x0408, 0x1B00, 0x1B01, 0x1B02
 NO_ERROR = 0
 
 _u, _i, _f = ctypes.c_uint, ctypes.c_int, ctypes.c_float
@@ -28,6 +29,7 @@ _SIGNATURES = {
     "glTexParameteri": (None, _u, _u, _i),
     "glBlendColor": (None, _f, _f, _f, _f),
     "glPointParameteri": (None, _u, _i),
+    "glPolygonMode": (None, _u, _u),
     "glGetError": (_u,),
 }
 

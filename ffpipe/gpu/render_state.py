@@ -7,9 +7,10 @@ from typing import Any
 from ..back.glsl import conventions
 from ..ffp.states import ENUMS
 from ..ir.module import RenderState
-from .gl import GL, POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT
+from .gl import FILL, FRONT_AND_BACK, GL, LINE, POINT, POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT
 
-_WIREFRAME = ENUMS["FILL"]["WIREFRAME"]
+# D3D FillMode -> glPolygonMode (POINT and WIREFRAME draw a triangle's vertices or edges)
+_POLYGON_MODE = {ENUMS["FILL"]["POINT"]: POINT, ENUMS["FILL"]["WIREFRAME"]: LINE, ENUMS["FILL"]["SOLID"]: FILL}
 # moderngl spells depth functions as operators.
 _DEPTH_FUNC_TEXT = {0x0200: "0", 0x0201: "<", 0x0202: "==", 0x0203: "<=", 0x0204: ">", 0x0205: "!=",
                     0x0206: ">=", 0x0207: "1"}
@@ -45,7 +46,7 @@ def apply(ctx: Any, gl: GL, fbo: Any, state: RenderState) -> None:
     # first vertex of a primitive, D3D9's provoking vertex (GL's default is the last).
     ctx.enable(moderngl.PROGRAM_POINT_SIZE)
     ctx.line_width = 1.0
-    ctx.wireframe = state.fill_mode == _WIREFRAME  # glPolygonMode(GL_FRONT_AND_BACK, GL_LINE / GL_FILL)
+    gl.glPolygonMode(FRONT_AND_BACK, _POLYGON_MODE.get(state.fill_mode, FILL))
     ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION if state.flat_shading else moderngl.LAST_VERTEX_CONVENTION
     gl.glPointParameteri(POINT_SPRITE_COORD_ORIGIN, UPPER_LEFT)
     fbo.use()  # moderngl applies the framebuffer's masks when it binds it

@@ -136,7 +136,7 @@ class RenderState:
     point_size_max: float = 64.0
     point_sprite: bool = False
     flat_shading: bool = False  # ShadeMode = FLAT: COLORn take the provoking (first) vertex's values
-    fill_mode: int = 3  # FillMode: SOLID (3) fills triangles, WIREFRAME (2) draws their edges as lines
+    fill_mode: int = 3  # FillMode: SOLID (3) fills triangles, WIREFRAME (2) draws edges, POINT (1) vertices
 
 
 @dataclass

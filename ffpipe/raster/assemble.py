@@ -1,7 +1,7 @@
 """One draw's primitives from clip space to interpolation tables and covered quads, per primitive kind.
 
-Triangles go through `clip` -> `setup` -> `coverage` (under FillMode WIREFRAME, `wireframe` turns them into
-lines); lines through `lines`; points through `points`. All three
+Triangles go through `clip` -> `setup` -> `coverage` (under FillMode WIREFRAME and POINT, `wireframe` turns
+them into lines or points); lines through `lines`; points through `points`. All three
 end in the same two tables, so shading, derivatives and merging downstream do not know the kind: `Planes`
 (what every pixel of a primitive interpolates) and `Quads` (the 2x2 quads it touches, in primitive order).
 """
@@ -24,7 +24,7 @@ from .points import PointSetup, point_planes, point_sizes, setup_points
 from .setup import setup_triangles
 from .wireframe import triangle_edges
 
-WIREFRAME = ENUMS["FILL"]["WIREFRAME"]
+WIREFRAME, POINT_FILL = ENUMS["FILL"]["WIREFRAME"], ENUMS["FILL"]["POINT"]
 
 
 @dataclass
@@ -57,6 +57,14 @@ def rasterize_draw(geometry: Geometry, render: RenderState, positions: np.ndarra
     if geometry.primitive == TRIANGLES and render.fill_mode == WIREFRAME:
         cut = triangle_edges(gl, varyings, indices, render.cull_mode, size, render.flat_shading)
         return _lines(cut, indices, flat, size)
+    if geometry.primitive == TRIANGLES and render.fill_mode == POINT_FILL:
+        # The sizes ride along as one more varying, so that the clipper's new vertices get theirs.
+        sizes = point_sizes(None, render, positions.shape[0]) if sizes is None else sizes
+        table = np.concatenate([varyings, np.asarray(sizes, np.float32).reshape(-1, 1)], axis=1)
+        cut = triangle_edges(gl, table, indices, render.cull_mode, size, render.flat_shading, points=True)
+        points = setup_points(cut.positions, cut.lines[:, 0], cut.varyings[:, -1], width, height, cut.first_new)
+        tables = point_planes(points, cut.varyings[:, :-1], indices[cut.prims, 0], flat)
+        return Rasterized(tables, rasterize_polygons(points.fixed, width, height), cut.prims)
     if geometry.primitive == TRIANGLES:
         clipped = clip_triangles(gl, varyings, indices)
         setup = setup_triangles(clipped.positions, clipped.triangles, clipped.prims, width, height,

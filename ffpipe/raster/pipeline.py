@@ -16,6 +16,7 @@ import numpy as np
 
 from ..back.numpy import evaluate
 from ..diagnostics import UsageError
+from ..ffp.states import ENUMS
 from ..frame import POINTS, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir import nodes as ir
 from ..ir.rewrite import takes_derivatives
@@ -141,7 +142,7 @@ def _width(shape: tuple[int, ...]) -> int:
 def _vertex_stage(frame: Frame, geometry: Geometry,
                   draw: DrawPass) -> tuple[np.ndarray, np.ndarray, _Layout, np.ndarray | None]:
     """Clip positions with the half-pixel offset applied, the varying table the fragment program reads, and
-    for point lists each vertex's point size."""
+    for point lists (and FillMode POINT) each vertex's point size."""
     pass_ = draw.pass_
     assert pass_.vertex is not None and pass_.fragment is not None
     samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
@@ -154,7 +155,7 @@ def _vertex_stage(frame: Frame, geometry: Geometry,
     pos[:, 1] = pos[:, 1] + oy * pos[:, 3]
     varyings, layout = _varying_table(res.outputs, pass_.fragment.inputs)
     sizes = None
-    if geometry.primitive == POINTS:
+    if geometry.primitive == POINTS or pass_.render.fill_mode == ENUMS["FILL"]["POINT"]:
         sizes = point_sizes(res.outputs.get("PSIZE0"), pass_.render, geometry.vertex_count)
     return pos, varyings, layout, sizes
 

@@ -45,14 +45,19 @@ class PointSetup(PolygonSetup):
     width: np.ndarray
 
 
-def setup_points(positions: np.ndarray, points: np.ndarray, sizes: np.ndarray, width: int,
-                 height: int) -> PointSetup:
+def setup_points(positions: np.ndarray, points: np.ndarray, sizes: np.ndarray, width: int, height: int,
+                 first_new: int | None = None) -> PointSetup:
     """Project and square every point of an indexed list; `positions` are GL clip space (after
-    `clip.to_gl_depth`), `sizes` (V,) per vertex in pixels."""
+    `clip.to_gl_depth`), `sizes` (V,) per vertex in pixels. Without `first_new` points outside the view
+    volume are dropped; with it the points are the vertices of clipped triangles (FillMode POINT), kept
+    as they are, and those from index `first_new` on were made by the clipper (two roundings)."""
     vertex = np.asarray(points, dtype=np.int64).reshape(-1)
-    keep = np.flatnonzero(outcodes(np.asarray(positions, dtype=F32)[vertex]) == 0)
+    keep = np.arange(vertex.size)
+    if first_new is None:
+        keep = np.flatnonzero(outcodes(np.asarray(positions, dtype=F32)[vertex]) == 0)
     vertex = vertex[keep]
-    xw, yw, zw, inv_w = viewport(positions[vertex], width, height)
+    fused = True if first_new is None else vertex < first_new
+    xw, yw, zw, inv_w = viewport(positions[vertex], width, height, fused)
     fw = np.maximum(SUBPIXEL, fixed_away(F32(SUBPIXEL) * np.asarray(sizes, dtype=F32)[vertex]))
     x0 = snap_away(xw) - fw // 2
     y0 = snap_away(yw) - fw // 2
@@ -63,13 +68,16 @@ def setup_points(positions: np.ndarray, points: np.ndarray, sizes: np.ndarray, w
     return PointSetup(vertex[:, None], keep, fixed, window, zw[:, None], inv_w[:, None], fw / SUBPIXEL)
 
 
-def point_planes(setup: PointSetup, varyings: np.ndarray) -> Planes:
-    """Constant interpolation: every weight but the point's own is zero."""
+def point_planes(setup: PointSetup, varyings: np.ndarray, provoking: np.ndarray | None = None,
+                 flat: np.ndarray | None = None) -> Planes:
+    """Constant interpolation: every weight but the point's own is zero (`flat` channels take the
+    `provoking` vertex's value: the triangle's first vertex under FillMode POINT)."""
     n = setup.vertices.shape[0]
     zero = np.zeros(n)
     three = [0, 0, 0]
     return make_planes((setup.window[:, 0, 0], setup.window[:, 0, 1], zero, zero, zero, zero, np.ones(n)),
-                       setup.depth[:, three], setup.inv_w[:, three], setup.vertices[:, three], varyings)
+                       setup.depth[:, three], setup.inv_w[:, three], setup.vertices[:, three], varyings,
+                       provoking, flat)
 
 
 def sprite_coords(setup: PointSetup, point: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:

@@ -44,6 +44,12 @@ def test_points_take_the_render_state_size_clamped():
     assert "uniform vec3 u_point_size;" in glsl.vertex and glsl.point_size == "u_point_size"
 
 
+def test_point_filled_triangles_size_their_points_and_wireframes_do_not():
+    assert "gl_PointSize" in emit_pass(colour_and_uv_pass(RenderState(fill_mode=1))).vertex
+    assert "gl_PointSize" not in emit_pass(colour_and_uv_pass(RenderState(fill_mode=2))).vertex
+    assert "gl_PointSize" not in emit_pass(colour_and_uv_pass(RenderState(fill_mode=1)), primitive="lines").vertex
+
+
 def test_points_take_the_vertex_programs_psize_clamped():
     glsl = emit_pass(colour_and_uv_pass(RenderState(), psize=True), primitive="points")
     assert lines_with(glsl.vertex, "gl_PointSize") == [

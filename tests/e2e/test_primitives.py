@@ -255,6 +255,15 @@ def test_wireframe_culls_before_it_draws_edges(backend):
         assert covered(image).sum() == drawn
 
 
+@BACKENDS
+def test_point_fill_draws_the_vertices_as_points(backend):
+    # FillMode POINT with PointSize 3: 3x3 squares around (2, 2), (12, 2) and (2, 12), pixel centres
+    # in [x - 1.5, x + 1.5): columns and rows x-1..x+1.
+    image = draw(backend, "triangles", clip([(2, 2), (12, 2), (2, 12)]), {"COLOR0": np.ones((3, 4))},
+                 RenderState(z_enable=False, cull_mode=1, fill_mode=1, point_size=3))
+    assert np.array_equal(covered(image), box(1, 3, 1, 3) | box(11, 13, 1, 3) | box(1, 3, 11, 13))
+
+
 def random_frame(primitive: str, seed: int, render: RenderState, count: int) -> Frame:
     """Random points, lines or (wireframe) triangles over and around a 96x80 screen, perspective w, colours,
     texture coordinates and (for points) PSIZE; drawn in order with the depth test on."""
@@ -287,6 +296,7 @@ def random_frame(primitive: str, seed: int, render: RenderState, count: int) -> 
     ("lines", RenderState(flat_shading=True)),
     ("triangles", RenderState(fill_mode=2, cull_mode=1)),
     ("triangles", RenderState(fill_mode=2, flat_shading=True)),
+    ("triangles", RenderState(fill_mode=1, flat_shading=True, point_size=3)),
 ])
 @pytest.mark.parametrize("seed", [1, 2])
 def test_gpu_and_interpreter_agree_on_points_lines_and_wireframes(primitive, render, seed):

@@ -131,14 +131,21 @@ def test_the_comparison_can_fail(gl, kind, monkeypatch):
     assert (theirs != ours).any()
 
 
-def gl_wireframe_masks(ctx, clip_d3d: np.ndarray, cull_mode: int, first_vertex: bool) -> np.ndarray:
-    """(T, H, W) pixels llvmpipe covers for each triangle drawn alone with glPolygonMode(GL_LINE)."""
+SIZED = "#version 330\nin vec4 pos;\nvoid main() { gl_Position = pos; gl_PointSize = 3.0; }\n"
+
+
+def gl_wireframe_masks(ctx, clip_d3d: np.ndarray, cull_mode: int, first_vertex: bool,
+                       points: bool = False) -> np.ndarray:
+    """(T, H, W) pixels llvmpipe covers for each triangle drawn alone with glPolygonMode(GL_LINE), or with
+    `points` glPolygonMode(GL_POINT) and points of size 3."""
     import moderngl
     from test_raster_llvmpipe import FRAGMENT as WHITE
     from test_raster_llvmpipe import VERTEX as PLAIN
     from test_raster_llvmpipe import to_gl
 
-    prog = ctx.program(vertex_shader=PLAIN, fragment_shader=WHITE)
+    from ffpipe.gpu import gl as raw
+
+    prog = ctx.program(vertex_shader=SIZED if points else PLAIN, fragment_shader=WHITE)
     vbo = ctx.buffer(to_gl(clip_d3d).astype("f4").tobytes())
     vao = ctx.vertex_array(prog, [(vbo, "4f", "pos")])
     fbo = ctx.framebuffer(color_attachments=[ctx.renderbuffer((W, H), 4)])
@@ -151,13 +158,15 @@ def gl_wireframe_masks(ctx, clip_d3d: np.ndarray, cull_mode: int, first_vertex: 
         ctx.enable(moderngl.CULL_FACE)
         ctx.cull_face, ctx.front_face = "back", "cw" if cull_mode == 3 else "ccw"
     ctx.provoking_vertex = moderngl.FIRST_VERTEX_CONVENTION if first_vertex else moderngl.LAST_VERTEX_CONVENTION
-    ctx.wireframe = True
+    ctx.enable(moderngl.PROGRAM_POINT_SIZE)
     out = []
+    ctx.__enter__()  # glPolygonMode goes to the current context: make it this one (and leave it current)
+    raw.GL().glPolygonMode(raw.FRONT_AND_BACK, raw.POINT if points else raw.LINE)
     for t in range(clip_d3d.shape[0] // 3):
         fbo.clear(0.0, 0.0, 0.0, 0.0)
         vao.render(moderngl.TRIANGLES, vertices=3, first=3 * t)
         out.append(np.frombuffer(fbo.read(components=4), np.uint8).reshape(H, W, 4)[:, :, 0] > 0)
-    ctx.wireframe = False
+    raw.GL().glPolygonMode(raw.FRONT_AND_BACK, raw.FILL)
     ctx.disable(moderngl.CULL_FACE)
     ctx.provoking_vertex = moderngl.LAST_VERTEX_CONVENTION
     for obj in (vao, vbo, fbo, prog):
@@ -178,6 +187,23 @@ def test_wireframe_triangles_match_llvmpipe_pixel_for_pixel(gl, cull_mode, first
     render = RenderState(cull_mode=cull_mode, fill_mode=2, flat_shading=first_vertex)
     ours, _, _ = per_primitive_images(pos, np.arange(pos.shape[0]), "triangles", (W, H), render=render)
     assert theirs.sum() > 2000
+    bad = np.nonzero((theirs != ours).any(axis=(1, 2)))[0]
+    assert bad.size == 0, f"{int((theirs != ours).sum())} pixels differ, in triangles {bad[:10].tolist()}"
+
+
+@pytest.mark.parametrize(("cull_mode", "first_vertex"), [(1, True), (3, False)])
+def test_point_filled_triangles_match_llvmpipe_pixel_for_pixel(gl, cull_mode, first_vertex):
+    # FillMode POINT: the vertices of the drawn edges as points of size 3, clipped triangles' new ones too.
+    from test_raster_llvmpipe import random_triangles
+
+    from ffpipe.ir.module import RenderState
+
+    pos = random_triangles(np.random.default_rng(30 + cull_mode), 300)
+    theirs = gl_wireframe_masks(gl, pos, cull_mode, first_vertex, points=True)
+    render = RenderState(cull_mode=cull_mode, fill_mode=1, flat_shading=first_vertex)
+    ours, _, _ = per_primitive_images(pos, np.arange(pos.shape[0]), "triangles", (W, H), render=render,
+                                      sizes=np.full(pos.shape[0], 3, np.float32))
+    assert theirs.sum() > 1000
     bad = np.nonzero((theirs != ours).any(axis=(1, 2)))[0]
     assert bad.size == 0, f"{int((theirs != ours).sum())} pixels differ, in triangles {bad[:10].tolist()}"
 

@@ -12,6 +12,7 @@ from pathlib import PurePath
 
 from ... import __version__
 from ...diagnostics import FfpipeError, UsageError
+from ...ffp.states import ENUMS
 from ...frame import POINTS, PRIMITIVE_VERTICES, TRIANGLES
 from ...ir.module import Pass
 from ...ir.nodes import FRAGMENT, VERTEX, Program, Var
@@ -25,6 +26,7 @@ from .targets import Target
 from .targets import target as lookup_target
 
 FRAGMENT_OUTPUT = "f_COLOR0"
+_FILL_POINT = ENUMS["FILL"]["POINT"]
 # What a fragment input reads in components the vertex program did not write (D3D's (0, 0, 0, 1) default).
 _INPUT_DEFAULT = (0.0, 0.0, 0.0, 1.0)
 
@@ -38,12 +40,20 @@ class Shading:
     primitive: str = TRIANGLES
     flat_colors: bool = False
     point_sprite: bool = False
+    point_fill: bool = False  # triangles drawn as the points of their vertices (FillMode POINT)
 
     @classmethod
     def of(cls, pass_: Pass, primitive: str = TRIANGLES) -> Shading:
         if primitive not in PRIMITIVE_VERTICES:
             raise UsageError(f"unknown primitive kind '{primitive}' (one of {', '.join(PRIMITIVE_VERTICES)})")
-        return cls(primitive, pass_.render.flat_shading, pass_.render.point_sprite and primitive == POINTS)
+        render = pass_.render
+        return cls(primitive, render.flat_shading, render.point_sprite and primitive == POINTS,
+                   primitive == TRIANGLES and render.fill_mode == _FILL_POINT)
+
+    @property
+    def draws_points(self) -> bool:
+        """Whether the rasterizer draws points (then the vertex shader sizes them)."""
+        return self.primitive == POINTS or self.point_fill
 
 
 @dataclass
@@ -101,7 +111,7 @@ def emit_pass(pass_: Pass, target: str = "glsl330", primitive: str = TRIANGLES) 
         attributes=dict(vs.inputs),
         attribute_types=dict(vs.input_types),
         varyings={sem: name for sem, name in fs.inputs.items() if sem in vs.outputs},
-        point_size=conventions.POINT_SIZE_UNIFORM if shading.primitive == POINTS else None,
+        point_size=conventions.POINT_SIZE_UNIFORM if shading.draws_points else None,
     )
 
 
@@ -231,7 +241,7 @@ class _StageEmitter:
         }
         if self.p.stage == VERTEX:
             epilogue = conventions.clip_space_epilogue(position)
-            points = self.shading.primitive == POINTS
+            points = self.shading.draws_points
             if points:
                 epilogue.append(conventions.point_size(self._point_size_source()))
             context.update(attributes=self.in_decls, half_pixel=conventions.HALF_PIXEL_UNIFORM, epilogue=epilogue,
