@@ -146,7 +146,8 @@ def cmd_preprocess(args: argparse.Namespace, diag: Diagnostics) -> int:
         Path(args.output).write_text(text, encoding="utf-8")
         print(args.output)
     else:
-        sys.stdout.write(text)
+        encoding = sys.stdout.encoding or "utf-8"  # a terminal that cannot show a character gets an escape
+        sys.stdout.write(text.encode(encoding, "backslashreplace").decode(encoding))
     return EXIT_OK
 
 

@@ -98,3 +98,15 @@ def test_define_changes_what_renders(capsys, tmp_path):
     # SELECTARG1 of TFactor: the D3DCOLOR 0xAARRGGBB itself, 0xff0000ff = blue and 0xff00ff00 = green.
     assert images["default"][4, 4].tolist() == [0, 0, 255, 255]
     assert images["green"][4, 4].tolist() == [0, 255, 0, 255]
+
+
+def test_preprocess_output_on_a_terminal_that_cannot_show_it_is_escaped(tmp_path):
+    import subprocess
+    import sys
+
+    effect = tmp_path / "e.fx"
+    effect.write_text('string Name = "テクスチャ";\n', encoding="utf-8")
+    run = subprocess.run([sys.executable, "-m", "ffpipe.cli", "preprocess", str(effect)], capture_output=True,
+                         env={"PYTHONIOENCODING": "latin-1", "PATH": ""}, text=True, encoding="latin-1")
+    assert (run.returncode, run.stderr) == (0, "")
+    assert run.stdout.splitlines()[1] == 'string Name = "\\u30c6\\u30af\\u30b9\\u30c1\\u30e3";'
