@@ -450,3 +450,23 @@ def test_static_globals_may_be_computed_and_written():
         "    c = float4(L, Count);")
     assert color(text) == pytest.approx([0.0, 0.6, 0.8, 5.0])
     assert "cannot assign to constant 'K'" in error(effect_with("static const float K = 2;", "    K = 3;"))
+
+
+def test_a_cube_map_technique_is_invalid_and_its_fallback_draws():
+    text = (
+        "textureCUBE Env < string ResourceName = \"sky.dds\"; >;\n"
+        "samplerCUBE EnvSampler = sampler_state { Texture = <Env>; };\n"
+        "sampler1D Ramp;\n"
+        "float4 reflect_ps(float3 r : TEXCOORD0) : COLOR { return texCUBE(EnvSampler, r); }\n"
+        "float4 plain_ps(float3 r : TEXCOORD0) : COLOR { return tex1D(Ramp, r.x); }\n"
+        "technique Reflective { pass P { PixelShader = compile ps_2_0 reflect_ps(); } }\n"
+        "technique Fallback { pass P { PixelShader = compile ps_2_0 plain_ps(); } }\n")
+    effect = parse(text)
+    reflective, fallback = effect.techniques
+    assert reflective.error is not None and fallback.error is None
+    message = reflective.error.render().splitlines()[0]
+    assert message.startswith("t.fx:4:58: error: 'texCUBE': cube textures are not supported")
+    # read through tex2D, the sampler itself is named where the shader reads it
+    wrong = parse(text.replace("texCUBE(EnvSampler, r)", "tex2D(EnvSampler, r.xy)")).techniques[0].error
+    assert wrong.render().startswith("t.fx:4:64: error: 'EnvSampler' is a samplerCUBE: cube textures are not")
+    assert [s.name for s in fallback.passes[0].fragment.samplers] == ["Ramp"]

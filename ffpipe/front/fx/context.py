@@ -26,6 +26,9 @@ class GlobalEnv:
     # them (type, initializer); and the `static const` ones, which cannot be assigned.
     static_exprs: dict[str, tuple[Type, ast.Expr]] = field(default_factory=dict)
     static_consts: set[str] = field(default_factory=set)
+    # Samplers of a kind ffpipe does not sample (samplerCUBE, sampler3D): declared, refused where a shader
+    # reads one, so that a technique using them is invalid and a fallback technique still draws.
+    sampler_kinds: dict[str, str] = field(default_factory=dict)
     samplers: set[str] = field(default_factory=set)
     textures: set[str] = field(default_factory=set)
     others: set[str] = field(default_factory=set)  # declared names that are not values (string parameters)
@@ -42,6 +45,8 @@ class GlobalEnv:
             return Type("float", (4, 4))
         if name == "vector":
             return Type("float", (4,))
+        if name in ("sampler1D", "samplerCUBE", "sampler3D"):
+            return SAMPLER2D  # a 1D texture is a one-row 2D one; cube and volume samplers are refused at use
         t = parse_type_name(name)
         if t is None:
             if name.lower().startswith("texture"):

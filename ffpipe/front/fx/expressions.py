@@ -186,6 +186,10 @@ class ExpressionLowerer(LowererBase, ABC):
         if node.name in env.samplers:
             if self.b is None:
                 raise EffectError(f"'{node.name}' is a sampler, not a constant", node.span)
+            if node.name in env.sampler_kinds:
+                what = "cube" if env.sampler_kinds[node.name] == "samplerCUBE" else "volume"
+                raise EffectError(f"'{node.name}' is a {env.sampler_kinds[node.name]}: {what} textures are not "
+                                  "supported (2D textures only)", node.span)
             return Ref(self.b.sampler(node.name, node.span))
         if node.name in env.textures:
             raise EffectError(f"'{node.name}' is a texture; read it through a sampler with tex2D", node.span)
