@@ -183,6 +183,10 @@ def _labels(effect: Effect | None, options: RenderOptions, tech: Technique | Non
     out: dict = {"effect": str(effect.path) if effect is not None else None,
                  "technique": technique_label(effect, tech) if effect is not None and tech is not None else None,
                  "passes": [pass_label(tech, p) for p in passes] if tech is not None and passes else []}
+    if options.scene is not None and effect is None:  # the techniques the scene's own effects draw
+        names = [technique_label(d.effect, pick_technique(d.effect, d.technique))
+                 for d in options.scene.draws if d.effect is not None]
+        out["technique"] = ", ".join(dict.fromkeys(names)) or None
     if options.scene is not None:
         out["scene"] = str(options.scene.path) if options.scene.path else "<scene>"
         out["draws"] = len(options.scene.draws)

@@ -1,4 +1,5 @@
-"""`ffpipe demo`: the figures of NVIDIA's "Anisotropic Lighting using HLSL" from effects/velvet.fx."""
+"""`ffpipe demo`: the figures of NVIDIA's "Anisotropic Lighting using HLSL" from effects/velvet.fx; the final
+figure is drawn from the scene file effects/velvet.scene.yaml."""
 
 from __future__ import annotations
 
@@ -12,14 +13,17 @@ from . import api
 from .diagnostics import Diagnostics
 from .imageio import save_png
 from .resources import effects_dir
+from .scene.model import Scene
 
 LOOKUP_TEXTURE = "VelvetLookup"
-# (file, technique, caption) for each rendered figure, in the order of the report.
+DEMO_SCENE = "velvet.scene.yaml"
+DEMO_MESH = "torus"
+# (file, technique, caption) for each figure rendered from the effect, in the order of the report.
 FIGURES = (
     ("color_only.png", "ColorOnly", "Figure 2 (left): colour lookup only"),
     ("alpha_only.png", "AlphaOnly", "Figure 2 (right): alpha lookup only"),
-    ("final.png", "SteelVelvet", "Figure 4: (Color.rgb * Color.aaa) * 4, steel velvet"),
 )
+FINAL = ("final.png", "Figure 4: (Color.rgb * Color.aaa) * 4, steel velvet")
 
 
 def lookup_figure(texels: np.ndarray) -> np.ndarray:
@@ -59,6 +63,20 @@ def _draw_caption(draw: ImageDraw.ImageDraw, origin: tuple[int, int], text: str,
         draw.text((x, y + i * 18), text_line, fill=(210, 210, 210), font=font)
 
 
+def demo_scene(size: tuple[int, int], mesh: str = DEMO_MESH, diagnostics: Diagnostics | None = None) -> Scene:
+    """The final figure's scene at `size`; another mesh than the torus gets its own built-in camera (the
+    scene's camera and tilt are the torus's)."""
+    scene = Scene.load(effects_dir() / DEMO_SCENE, diagnostics=diagnostics)
+    scene.size = size
+    if mesh.strip().lower() != DEMO_MESH:
+        spec = str(Path(mesh).resolve()) if Path(mesh).is_file() else mesh
+        scene.camera = None
+        scene.device = {key: sv for key, sv in scene.device.items() if key[0] != "WorldTransform"}
+        for draw in scene.draws:
+            draw.mesh = spec
+    return scene
+
+
 def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] = (512, 512),
              mesh: str = "torus", diagnostics: Diagnostics | None = None) -> list[Path]:
     """Write lookup.png, the three figures, sheet.png and (with the GPU back end) verify/; return paths."""
@@ -68,11 +86,14 @@ def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] 
 
     effect = load(effects_dir() / "velvet.fx", diagnostics=diagnostics)
     lookup = lookup_figure(bake_texture(effect.textures[LOOKUP_TEXTURE]).levels[0])
-    options = api.RenderOptions(mesh=mesh, size=size, clear_color=(0.09, 0.09, 0.11, 1.0))
+    scene = demo_scene(size, mesh, diagnostics)
+    options = api.RenderOptions(mesh=mesh, size=size, clear_color=scene.clear)
     figures = []
     for file, technique, caption in FIGURES:
         image = api.render(effect, replace(options, technique=technique), backend_name)
         figures.append((file, image, caption))
+    final = api.RenderOptions(scene=scene)
+    figures.append((FINAL[0], api.render(None, final, backend_name, diagnostics=diagnostics), FINAL[1]))
 
     written = [save_png(lookup, out_dir / "lookup.png")]
     written += [save_png(image, out_dir / file, opaque=True) for file, image, _ in figures]
@@ -81,7 +102,7 @@ def run_demo(out_dir: Path, *, backend_name: str = "gpu", size: tuple[int, int] 
     written.append(save_png(contact_sheet(panels, title), out_dir / "sheet.png"))
 
     if backend_name == "gpu":
-        result = api.verify(effect, replace(options, technique="SteelVelvet"))[0]
+        result = api.verify(None, final, diagnostics=diagnostics)[0]
         report_dir = out_dir / "verify"
         write_report(report_dir, result.comparison, result.gpu, result.interp, result.meta)
         print(summary_text(result.comparison, result.meta))

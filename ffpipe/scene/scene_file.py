@@ -68,12 +68,13 @@ class _Reader:
     def effect(self, v: Located) -> Effect:
         if isinstance(v.value, Effect):  # built in code
             return v.value
-        from ..load import load
+        from ..load import load, report_invalid_techniques
 
         path = self.file(v, "effect file").resolve()
         if path not in self._effects:
-            self._effects[path] = load(path, diagnostics=self.diagnostics, defines=self.defines,
-                                       include_dirs=self.include_dirs)
+            effect = load(path, diagnostics=self.diagnostics, defines=self.defines, include_dirs=self.include_dirs)
+            report_invalid_techniques(effect, self.diagnostics)
+            self._effects[path] = effect
         return self._effects[path]
 
     # ---- the parts of a scene

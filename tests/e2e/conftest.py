@@ -12,4 +12,7 @@ def velvet_path():
     return effects_dir() / "velvet.fx"
 
 
-EFFECT_FILES = sorted(p.name for p in effects_dir().iterdir() if p.suffix in (".fx", ".yaml"))
+# The shipped effects (a `.scene.yaml` next to them is a scene file, not an effect).
+EFFECT_FILES = sorted(p.name for p in effects_dir().iterdir()
+                      if p.suffix in (".fx", ".yaml") and not p.name.endswith(".scene.yaml"))
+SCENE_FILES = sorted(p.name for p in effects_dir().glob("*.scene.yaml"))

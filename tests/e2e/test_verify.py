@@ -12,7 +12,7 @@ from ffpipe.load import load
 from ffpipe.resources import effects_dir
 from tests.environment import require_gl
 
-from .conftest import EFFECT_FILES
+from .conftest import EFFECT_FILES, SCENE_FILES
 
 
 @pytest.mark.parametrize("name", EFFECT_FILES)
@@ -25,6 +25,19 @@ def test_every_shipped_effect_verifies_at_256(name):
         assert c.verdict == "pass", (r.technique, c.reasons)
         assert c.coverage_mismatch["pixels"] == 0
         assert max(c.max_abs_diff.values()) <= 4
+
+
+@pytest.mark.parametrize("name", SCENE_FILES)
+def test_every_shipped_scene_verifies_at_256(name):
+    from ffpipe.scene.model import Scene
+
+    require_gl()
+    scene = Scene.load(effects_dir() / name)
+    scene.size = (256, 256)
+    (r,) = api.verify(None, api.RenderOptions(scene=scene))
+    assert r.comparison.verdict == "pass", r.comparison.reasons
+    assert r.comparison.coverage_mismatch["pixels"] == 0
+    assert r.meta["scene"].endswith(name) and r.meta["effect"] is None
 
 
 def test_velvet_verifies_at_512_with_exact_coverage():
