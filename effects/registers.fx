@@ -9,7 +9,7 @@
 float4x4 WorldViewProj : WORLDVIEWPROJECTION : register(c0);
 float4x4 World         : WORLD               : register(c4);
 float4   LightPos      : register(vs, c8)    = {2.0, 3.0, -4.0, 1.0};
-float4   Ambient       : register(c0)        = {0.15, 0.15, 0.2, 1.0};
+float4   Ambient       : register(c10)       = {0.15, 0.15, 0.2, 1.0};
 float    Tiling        : packoffset(c9.x)    = 4.0;
 bool     UseChecker    : register(b0)        = true;
 

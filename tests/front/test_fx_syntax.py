@@ -470,3 +470,19 @@ def test_a_cube_map_technique_is_invalid_and_its_fallback_draws():
     wrong = parse(text.replace("texCUBE(EnvSampler, r)", "tex2D(EnvSampler, r.xy)")).techniques[0].error
     assert wrong.render().startswith("t.fx:4:64: error: 'EnvSampler' is a samplerCUBE: cube textures are not")
     assert [s.name for s in fallback.passes[0].fragment.samplers] == ["Ramp"]
+
+
+def test_two_parameters_on_one_register_warn():
+    from ffpipe.diagnostics import Diagnostics
+
+    diagnostics = Diagnostics()
+    parse(effect_with(
+        "float4x3 M : register(c4);\n"          # column-major by default: three registers, c4..c6
+        "row_major float4x3 R : register(c10);\n"  # one per row: c10..c13
+        "float4 A : register(c7);\n"            # free
+        "float4 B : register(c6);\n"            # M's last column
+        "float4 C[2] : register(c13);\n",       # c13..c14: R's last row
+        ""), diagnostics)
+    heads = [w.splitlines()[0] for w in diagnostics.warnings]
+    assert heads == ["t.fx:4:21: warning: register c6 of 'B' is also bound to 'M'",
+                     "t.fx:5:24: warning: register c13 of 'C' is also bound to 'R'"]

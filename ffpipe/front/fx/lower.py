@@ -38,6 +38,7 @@ class EffectLowerer:
         self.defined: dict[str, Span] = {}
         self.consts = HlslLowerer(self.env, diagnostics)
         self.shaders = ShaderTable(self._compile, self._assemble, self._state_index)
+        self._registers: dict[tuple[str, int], str] = {}  # (bank, index) -> the parameter bound there
         # The resolver sees the effect's tables as they fill, so a state can name any global declared before it.
         self.resolver = StateResolver(
             self._state_constant, self.effect.parameters, self.effect.textures, self.effect.samplers,
@@ -197,7 +198,23 @@ class EffectLowerer:
                 kind = "a sampler" if t.is_sampler else "a constant"
                 raise EffectError(f"register '{binding.value}' does not fit {kind} ({t})", binding.span)
             register = value
+            if binding.profile is None:
+                self._claim_registers(item, t, match.group(1), int(match.group(2)), binding.span)
         return register, packoffset
+
+    def _claim_registers(self, item: ast.GlobalDecl, t: Type, bank: str, first: int, span: Span) -> None:
+        """Note the registers a binding covers (a matrix one per column, as D3D9 packs it by default, or per
+        row when `row_major`; an array per element) and warn when two parameters share one."""
+        element = t.element
+        per = 1
+        if element.is_matrix:
+            per = element.rows if "row_major" in item.storage else element.cols
+        count = per * (t.length or 1)
+        for k in range(first, first + count):
+            other = self._registers.setdefault((bank, k), item.name)
+            if other != item.name:
+                self.diagnostics.warn(f"register {bank}{k} of '{item.name}' is also bound to '{other}'", span)
+                return
 
     def _texture(self, item: ast.GlobalDecl) -> tuple[TextureDecl, str, Span] | None:
         if item.init is not None:
