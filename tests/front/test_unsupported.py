@@ -20,7 +20,7 @@ CASES = [
     ("    continue;\n    return p;", "continue", "'continue' outside a loop"),
     ("    return asfloat(p);", "asfloat", "unknown function 'asfloat'"),
     ("    return tex1Dgrad(S, p.x, 0, 0);", "tex1Dgrad", "'tex1Dgrad': sampling with explicit gradients"),
-    ("    float4 m[2][2];\n    return p;", "[2];", "unexpected '['"),  # arrays of arrays
+    ("    float4 m[2][3];\n    return p;", "3]", "arrays of arrays are not supported"),
     ("    return asm;", "asm", "'asm': an asm block is a shader"),
 ]
 

@@ -105,7 +105,9 @@ class _ToAst(Transformer):
             type_name, str(name), sem[0] if sem else None, self.span(name), sem[1] if sem else None, size
         )
 
-    def array_dim(self, items):
+    def array_dims(self, items):
+        if len(items) > 1:
+            raise EffectError("arrays of arrays are not supported (one dimension: float4 C[8])", items[1].span)
         return items[0]
 
     def template_type(self, items):
