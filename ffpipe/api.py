@@ -23,7 +23,7 @@ TARGETS = ("glsl330", "glsl300es")
 # A second clear colour unlikely to be drawn: pixels equal to the clear colour in both renders are uncovered.
 PROBE_CLEAR = (1.0, 0.0, 1.0, 0.0)
 RASTERIZER_MODEL = ("integer edge functions, 8 subpixel bits, round-half-even snapping, left/bottom owning "
-                    "edges (llvmpipe's rule, spec.md section 5)")
+                    "edges (llvmpipe's rule)")
 
 
 @dataclass
@@ -215,7 +215,7 @@ def threshold_and_reason(threshold: int | None) -> tuple[int, str]:
 def verify(effect: Effect | None, options: RenderOptions, threshold: int | None = None, *,
            diagnostics: Diagnostics | None = None) -> list[VerifyResult]:
     """Render every selected technique (or the scene's whole frame) on both back ends and compare them
-    (spec.md section 6).
+   .
 
     Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
     exactly; neither back end ever stands in for the other.

@@ -128,7 +128,7 @@ def half_pixel_offset(frame: Frame) -> tuple[np.float32, np.float32]:
     """Clip-space offset per unit w that moves D3D9 pixel centres onto GL's, or zero in "gl" mode.
 
     x moves right by half a pixel (+1/W in clip units) and y (up in GL) by -(127/256) px; both back ends
-    add `offset * w` to clip x and y with these float32 values (spec.md section 1).
+    add `offset * w` to clip x and y with these float32 values.
     """
     if frame.pixel_center == "gl":
         return np.float32(0.0), np.float32(0.0)

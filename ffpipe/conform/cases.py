@@ -86,7 +86,7 @@ def single_op_cases() -> list[Case]:
         other = "alpha" if group == "color" else "color"
         for op in OPS:
             if group == "alpha" and op in BUMP_OPS:
-                continue  # bump mapping is a colour operation; its AlphaOp is ignored (spec.md 3.3)
+                continue  # bump mapping is a colour operation; its AlphaOp is ignored
             variants: list[tuple[str, dict[int, str], list[str]]] = []
             for role in ROLES.get(op, (1, 2)):
                 for arg in ARGUMENTS:

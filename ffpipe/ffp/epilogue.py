@@ -1,7 +1,7 @@
 """The vertex epilogue every pass gets: COLOR0/COLOR1 clamped to [0, 1], missing colours supplied.
 
 D3D9 clamps the diffuse and specular colours that leave the vertex stage; a colour the vertex program does
-not write reads as (1, 1, 1, 1) diffuse / (0, 0, 0, 1) specular (spec.md section 1, DXVK's choice).
+not write reads as (1, 1, 1, 1) diffuse / (0, 0, 0, 1) specular (DXVK's choice).
 The epilogue works on a copy, so a program shared by several passes is never changed under another pass.
 """
 

@@ -28,7 +28,7 @@ def _def(name: str) -> StateDef:
 
 
 def d3dcolor_to_rgba(value: int) -> tuple[float, float, float, float]:
-    """`0xAARRGGBB` as RGBA in [0, 1] (spec.md section 1)."""
+    """`0xAARRGGBB` as RGBA in [0, 1]."""
     a, r, g, b = ((value >> s) & 0xFF for s in (24, 16, 8, 0))
     return (r / 255.0, g / 255.0, b / 255.0, a / 255.0)
 

@@ -321,7 +321,7 @@ _DEFS = [
 STATES: dict[str, StateDef] = {d.name.lower(): d for d in _DEFS}
 
 # Colours a vertex stage hands on when nothing supplies them (a mesh without the attribute, a vertex program
-# that does not write the output): white diffuse, and specular (0, 0, 0, 1) (spec.md section 1, DXVK's
+# that does not write the output): white diffuse, and specular (0, 0, 0, 1) (DXVK's
 # choice; the documentation's white would saturate every pixel when SpecularEnable is on).
 MISSING_VERTEX_COLORS: dict[str, tuple[float, float, float, float]] = {
     "COLOR0": (1.0, 1.0, 1.0, 1.0),

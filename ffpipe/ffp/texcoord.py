@@ -1,5 +1,5 @@
 """Texture-coordinate sets: what TexCoordIndex and TextureTransformFlags say about stage n's coordinate,
-decoded in one place for the vertex and the fragment lowering (spec.md 3.4).
+decoded in one place for the vertex and the fragment lowering.
 
 D3D9 splits the work: the fixed-function vertex stage generates the coordinate and multiplies it by
 TextureTransform[n] (COUNT2..COUNT4); the pixel stage only divides (PROJECTED). Under a vertex shader the

@@ -5,7 +5,7 @@ Sutherland-Hodgman in the order and float32 arithmetic of Mesa's draw module (wh
 right, left, top, bottom, near, far, each applied only to polygons whose triangle had a vertex outside it
 (Mesa tests the original outcodes, not the clipped polygon's); a new vertex is interpolated, with every
 varying, from the end of the cut edge nearer the plane (ties: the inside end). That choice matters: always
-starting from the inside vertex (spec.md's wording) missed pixels on llvmpipe.
+starting from the inside vertex missed pixels on llvmpipe.
 The clipped polygon is fan-triangulated. Output triangles keep primitive order, and reuse the original vertices
 where a polygon keeps them (llvmpipe projects those differently from the vertices the clipper makes, see
 setup.viewport).

@@ -1,6 +1,6 @@
 """Coverage: integer edge functions at pixel centres, many triangles at once, emitted as 2x2 quads.
 
-Rule (spec.md section 5): in the snapped frame pixel (i, j) is the point (256 i, 256 j); for a counter-clockwise
+Rule: in the snapped frame pixel (i, j) is the point (256 i, 256 j); for a counter-clockwise
 triangle the edge a -> b has `e = xd*(Y - ya) - yd*(X - xa)`; a pixel is inside when every `e > 0`, or `e == 0`
 on an edge that owns it (horizontal: `xd >= 0`; otherwise `yd <= 0`).
 

@@ -1,4 +1,4 @@
-"""Triangle setup: viewport transform, 8-bit subpixel snapping, culling and orientation (spec.md section 5).
+"""Triangle setup: viewport transform, 8-bit subpixel snapping, culling and orientation.
 
 Everything happens in GL window space (y up), where llvmpipe's rule was measured; the image is flipped once
 at the end of the frame. Culling is judged by the winding the viewer sees on the screen (D3D's definition);

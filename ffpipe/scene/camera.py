@@ -1,7 +1,7 @@
 """D3DX matrix math in the row-vector convention, and the matrices a scene gives a frame.
 
 Matrices are D3DXMATRIX rows (`M[row][col]`, translation in row 3), so `v' = v @ M` for a row vector `v`
-and World * View * Projection compose left to right (spec.md section 1). Computed in float64 and handed
+and World * View * Projection compose left to right. Computed in float64 and handed
 out as float32, the precision a D3D9 application would upload.
 """
 

@@ -1,4 +1,4 @@
-"""The parameter semantics ffpipe binds from the scene (spec.md section 2): one table, names to values.
+"""The parameter semantics ffpipe binds from the scene: one table, names to values.
 
 Each matrix semantic comes in four variants (plain, INVERSE, TRANSPOSE, INVERSETRANSPOSE) and the short
 spellings FX Composer and the DirectX SDK samples use (WorldI, WorldT, WorldIT, ViewI ...). Matching is

@@ -4,7 +4,7 @@ without an image reads, and the sampler bindings a DrawPass carries.
 
 A texture shader (`texture T < string function = "Fn"; >`) runs once per texel at the texel centre
 uv = ((i + 0.5) / W, (j + 0.5) / H), row j = 0 being the top of the image, and is stored as RGBA8
-round(clamp(v, 0, 1) * 255) (spec.md sections 1 and 2). Both back ends then sample the same texels.
+round(clamp(v, 0, 1) * 255). Both back ends then sample the same texels.
 """
 
 from __future__ import annotations

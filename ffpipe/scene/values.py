@@ -3,7 +3,7 @@
 Accepted: a comma list with exactly one number per component (`0.7071,0,-0.7071`; a matrix takes its
 numbers as D3DXMATRIX rows, 16 for a float4x4; an array its elements in order, 16 for a float4[4]),
 optionally in braces or brackets; `true`/`false` for bool; and for a float3/float4 a D3DCOLOR `0xAARRGGBB`,
-meaning RGBA = (RR, GG, BB, AA) / 255 (spec.md section 1).
+meaning RGBA = (RR, GG, BB, AA) / 255.
 """
 
 from __future__ import annotations

@@ -95,7 +95,7 @@ def test_verify_fails_when_the_interpreter_image_is_altered(monkeypatch):
 
 
 def test_gl_pixel_centres_cost_no_exact_coverage_either():
-    # spec.md section 1: the D3D9 half-pixel move is an option; without it the back ends still agree exactly.
+    # The D3D9 half-pixel move is an option; without it the back ends still agree exactly.
     require_gl()
     for mesh in ("torus", "quad"):
         r = api.verify(load(effects_dir() / "velvet.fx"),

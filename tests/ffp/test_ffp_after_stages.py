@@ -1,4 +1,4 @@
-"""After the last stage: specular add, fog, alpha test (spec.md 3.3, last item)."""
+"""After the last stage: specular add, fog, alpha test."""
 
 from __future__ import annotations
 

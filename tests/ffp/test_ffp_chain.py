@@ -1,5 +1,5 @@
 """The stage chain: argument modifiers, registers (CURRENT, TEMP, ResultArg), DISABLE, defaults, PREMODULATE,
-bump mapping and the unbound-texture / unset-constant rules (spec.md 3.1, 3.2, 3.3, 3.5).
+bump mapping and the unbound-texture / unset-constant rules.
 
 Bytes: T = (73, 159, 24, 34) (stage-0 texture), D = (18, 230, 88, 89) (diffuse), F = (159, 45, 122, 138).
 """

@@ -1,4 +1,4 @@
-"""Texture coordinates of a stage: TexCoordIndex, TextureTransformFlags COUNTn / PROJECTED (spec.md 3.4)."""
+"""Texture coordinates of a stage: TexCoordIndex, TextureTransformFlags COUNTn / PROJECTED."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Every texture operation's formula (spec.md 3.3), as ColorOp and as AlphaOp, pinned to hand-worked bytes.
+"""Every texture operation's formula, as ColorOp and as AlphaOp, pinned to hand-worked bytes.
 
 One stage-0 setup throughout: ARG1 = TEXTURE (T), ARG2 = DIFFUSE (D), ARG0 = TFACTOR (F), in bytes
     T = (73, 159, 24, 34)   D = (18, 230, 88, 89)   F = (159, 45, 122, 138)

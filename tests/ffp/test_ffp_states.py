@@ -1,4 +1,4 @@
-"""Typed render state and sampler bindings from pass states (spec.md sections 2 and 4)."""
+"""Typed render state and sampler bindings from pass states."""
 
 from __future__ import annotations
 

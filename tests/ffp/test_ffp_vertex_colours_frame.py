@@ -1,6 +1,6 @@
 """D3D9's vertex colours without a loader that knows the mesh: the unlit fixed-function vertex stage reads
 COLOR0 (and COLOR1 when the pixel stage reads specular), and the frame builder supplies a colour the mesh lacks as a
-constant attribute: white diffuse, (0, 0, 0, 1) specular (spec.md section 1)."""
+constant attribute: white diffuse, (0, 0, 0, 1) specular."""
 
 from __future__ import annotations
 

@@ -115,5 +115,5 @@ def bound(levels: list[np.ndarray] | None, **state: object) -> BoundSampler:
 
 
 def byte(x: float) -> int:
-    """The RGBA8 value a float colour is stored as (spec.md section 1): round(clamp(x, 0, 1) * 255)."""
+    """The RGBA8 value a float colour is stored as: round(clamp(x, 0, 1) * 255)."""
     return int(np.floor(min(max(x, 0.0), 1.0) * 255.0 + 0.5))

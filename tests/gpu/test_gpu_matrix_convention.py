@@ -1,5 +1,5 @@
 """The matrix layout convention, checked numerically: HLSL row-major values uploaded unchanged, printed
-with mul reversed, must give what NumPy computes from the HLSL definitions (spec.md section 1)."""
+with mul reversed, must give what NumPy computes from the HLSL definitions."""
 
 from __future__ import annotations
 

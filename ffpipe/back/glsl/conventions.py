@@ -1,4 +1,4 @@
-"""Every Direct3D-9-to-OpenGL convention the GLSL path applies, in one place (spec.md section 1).
+"""Every Direct3D-9-to-OpenGL convention the GLSL path applies, in one place.
 
 The IR follows D3D9 (row-major matrices with row-vector `mul`, clip z in [0, w], pixel centres on integer
 window coordinates, y down, clockwise front faces); GL differs in each. Everything that bridges the two

@@ -1,7 +1,7 @@
 """The texture-stage operations (D3DTOP_*) as one table: which arguments each reads and the IR it emits.
 
 Each emitter gets the already-modified arguments of one channel group (colour: float3, alpha: float) and
-returns an expression of the same shape, written as the formula in spec.md section 3.3. `a.alpha` is the
+returns an expression of the same shape, written as the op's formula in docs/effect-format.md. `a.alpha` is the
 alpha of a modified argument, which the colour-only ops read; in the alpha group it is the value itself.
 DISABLE and the bump-mapping ops change no register and are handled by the stage chain (stages.py).
 """

@@ -46,7 +46,7 @@ def as_color4(x: Expr) -> Expr:
 
 
 class StageLowering:
-    """Emits the chain of `stages` into a ProgramBuilder (spec.md sections 3.1 to 3.5)."""
+    """Emits the chain of `stages` into a ProgramBuilder."""
 
     def __init__(self, states: PassStates, stages: list[Stage], builder: ProgramBuilder,
                  coord_semantic: Callable[[Stage], str], vertex_outputs: dict[str, Type]):
@@ -165,7 +165,7 @@ class StageLowering:
     # -- texture coordinates ---------------------------------------------------------------------------------
 
     def coordinate(self, st: Stage, bump: Bump | None) -> tuple[Expr, str]:
-        """The coordinate stage `st` samples with and the Sample mode (spec.md 3.4 and 3.5)."""
+        """The coordinate stage `st` samples with and the Sample mode."""
         semantic = self.coord_semantic(st)
         out_type = self.vertex_outputs.get(semantic)
         span = self.states.first_span([("TexCoordIndex", st.index), ("TextureTransformFlags", st.index)]) \
@@ -284,7 +284,7 @@ class StageLowering:
     # -- after the stages ------------------------------------------------------------------------------------
 
     def finish(self) -> None:
-        """Specular add, fog, alpha test and the COLOR0 output (spec.md 3.3, after the last stage)."""
+        """Specular add, fog, alpha test and the COLOR0 output (after the last stage)."""
         st = self.states
         if st.boolean("SpecularEnable"):
             self.f.emit(Comment("SpecularEnable: Current.rgb += Specular.rgb", st.span("SpecularEnable")))
