@@ -59,14 +59,15 @@ class CommandEffect:
     binds: Mapping[str, str] = field(default_factory=dict)
 
 
-def base_matrices(scene: Scene) -> SceneMatrices:
-    """World, View and Projection before any device transform (see the module docstring)."""
+def base_matrices(scene: Scene, meshes: dict[str, Geometry] | None = None) -> SceneMatrices:
+    """World, View and Projection before any device transform (see the module docstring); `meshes` caches
+    the meshes built on the way."""
     w, h = scene.size
     if scene.camera is not None:
         return SceneMatrices(view=scene.camera.view(), projection=scene.camera.projection(w / h))
     for draw in scene.draws:
         if draw.mesh is not None:
-            return scene_for(draw.mesh, make_mesh(draw.mesh, scene.base_dir), (w, h))
+            return scene_for(draw.mesh, draw_geometry(scene, draw, {} if meshes is None else meshes), (w, h))
     return SceneMatrices()
 
 
@@ -134,8 +135,8 @@ class _SceneFrame:
         self.command = command
         self.time = time
         self.diagnostics = diagnostics
-        self.base = base_matrices(scene)
         self.meshes: dict[str, Geometry] = {}
+        self.base = base_matrices(scene, self.meshes)
 
     def effect_of(self, draw: SceneDraw) -> tuple[Effect | None, CommandEffect | None]:
         if draw.effect is not None:

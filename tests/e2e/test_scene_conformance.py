@@ -71,6 +71,11 @@ CASES = {
     # Point light at (0, 0, -1); corner (+-1, +-1, 0.5): D = (-+1, -+1, -1.5), d^2 = 4.25, atten = 1 / d
     # (Attenuation1 = 1), N.L = 1.5 / d, so diffuse = Md * 1.5 / 4.25 = Md * 0.352941 and
     # 255 * 1.5 / 4.25 = 90 exactly: (90, 0.6 * 90, 0.2 * 90) = (90, 54, 18). d = 2.06 < Range 10.
+    # The left quad (pixels x 32..288) has no colour: as lit_directional, (134, 83, 185). The right quad
+    # (x 352..608) carries COLOR0 = green: Md = (0, 1, 0, 1), so diffuse = 32/255 + (0, 1, 0) ->
+    # (32, 255 saturated, 32), alpha Md.a = 255.
+    "lit_vertex_colours": [((160, 240), (134, 83, 185, 255)), ((480, 240), (32, 255, 32, 255)),
+                           ((320, 240), BLACK)],
     "lit_point": [((320, 240), (90, 54, 18, 255)), ((5, 5), (90, 54, 18, 255)), ((634, 474), (90, 54, 18, 255))],
     "lit_spot": [((320, 240), SPOT), ((10, 470), SPOT)],
     # Specular, non-local viewer: V = (0, 0, -1), L = (0, 0, -1), H = (0, 0, -1), N.H = 1, 1^10 = 1:
