@@ -18,6 +18,7 @@ from .samplers import STAGE_SAMPLER, SamplerResolver
 from .states import MAX_STAGES
 from .texcoord import CoordSet, coord_set, has_matrix, matrix_is_identity, transform_count, ttff_span
 from .vertex.clip_planes import with_clip_distances
+from .vertex.fog import with_fog_depth
 from .vertex.program import build_fixed_vertex
 
 FFP_FRAGMENT = "ffp_fragment"
@@ -52,11 +53,7 @@ def _shader_coord_sets(states: PassStates, fragment: Program) -> list[CoordSet]:
 
 def _warn_vertex_shader_states(states: PassStates, stages: list[Stage]) -> None:
     """Fixed-function vertex states a vertex shader makes D3D9 ignore (coordinate generation,
-    TextureTransform), and table fog, which D3D9 still computes per pixel but ffpipe does not."""
-    if states.boolean("FogEnable") and states.integer("FogTableMode"):
-        states.diagnostics.warn("FogTableMode (pixel fog) with a vertex shader is not emulated by ffpipe; where "
-                                "fog applies, its factor is the vertex program's FOG output",
-                                states.span("FogTableMode"))
+    TextureTransform)."""
     for st in stages:
         if not st.samples:
             continue
@@ -101,7 +98,7 @@ def lower_pass(effect: Effect, pass_: Pass, diagnostics: Diagnostics, device: De
         vertex, coord_semantic = build_fixed_vertex(states, coords, specular, constants)
     else:
         _warn_vertex_shader_states(states, stages)
-        vertex = with_clip_distances(states, vertex, constants)
+        vertex = with_fog_depth(states, with_clip_distances(states, vertex, constants), constants)
 
         def coord_semantic(st: Stage) -> str:
             return f"TEXCOORD{st.coord_index}"

@@ -92,10 +92,12 @@ def test_alpha_ref_is_a_uniform_so_programs_are_shared_across_values() -> None:
     assert p.constants["ffp_alpharef"] == (128.0,)
 
 
-def test_table_fog_under_a_vertex_shader_warns_that_the_vertex_fog_is_used() -> None:
-    # D3D9 computes table (pixel) fog from depth even with a vertex shader; ffpipe uses FOG0 and says so.
-    out, _, diags = run({**SELECT_DIFFUSE, **FOG, "FogTableMode": "LINEAR"}, FOG0=np.array([0.25], np.float32))
-    assert tuple(out[0]) == (43, 134, 137, 89)  # the FOG0 factor, as in the test above
-    assert any("FogTableMode" in w and "not emulated" in w for w in diags.warnings)
-    _, _, diags = run({**SELECT_DIFFUSE, **FOG}, FOG0=np.array([0.25], np.float32))
+def test_table_fog_under_a_vertex_shader_fogs_by_the_pixel_w() -> None:
+    # D3D9 computes table fog per pixel even with a vertex shader: the vertex program's copy hands its
+    # POSITION w on (the scene's perspective camera), and the fragment program fogs by it, not by FOG0.
+    # LINEAR, start 0, end 1: w = 0.75 gives f = 0.25, the same bytes as the FOG0 test above:
+    # 0.25*18 + 0.75*51 = 42.75 -> 43, 0.25*230 + 0.75*102 = 134, 0.25*88 + 0.75*153 = 136.75 -> 137.
+    out, _, diags = run({**SELECT_DIFFUSE, **FOG, "FogTableMode": "LINEAR"}, FOG0=np.array([0.9], np.float32),
+                        FOGDEPTH0=np.array([0.75], np.float32))
+    assert tuple(out[0]) == (43, 134, 137, 89)
     assert not any("FogTableMode" in w for w in diags.warnings)

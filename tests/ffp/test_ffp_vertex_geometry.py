@@ -187,3 +187,17 @@ def test_the_vertex_psize_is_used_when_the_vertices_carry_one() -> None:
     np.testing.assert_allclose(out["PSIZE0"][0], 7.0)
     _, q, _ = lower(SHOW, vertex=None)
     assert q.vertex.output("PSIZE0") is None  # the render state's PointSize applies
+
+
+def test_table_fog_under_a_vertex_shader_reads_its_position_w_or_z() -> None:
+    # The shader writes POSITION (0.5, 0, 0.25, 2): table fog's depth is w = 2 with the scene's (perspective)
+    # camera, z = 0.25 when ProjectionTransform is orthogonal (last column (0, 0, 0, 1)).
+    pos = Var("o_pos", FLOAT4, OUTPUT, "POSITION0")
+    vs = Program(VERTEX, "vs", outputs=[pos], body=[Assign(pos, Const(FLOAT4, (0.5, 0, 0.25, 2)))])
+    fog = {**SHOW, "FogEnable": True, "FogTableMode": "EXP"}
+    _, p, diags = lower(fog, vertex=vs)
+    np.testing.assert_allclose(run_vertex(p, {})["FOGDEPTH0"][0], 2.0)
+    assert p.fragment.input("FOGDEPTH0") is not None and not diags.warnings
+    _, q, _ = lower({**fog, "ProjectionTransform": (1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0)},
+                    vertex=vs)
+    np.testing.assert_allclose(run_vertex(q, {})["FOGDEPTH0"][0], 0.25)

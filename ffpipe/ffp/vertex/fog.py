@@ -14,11 +14,14 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ...ir.nodes import Assign, Comment, Expr
-from ...ir.types import FLOAT
+from ...ir.nodes import Assign, Comment, Expr, Program
+from ...ir.types import FLOAT, FLOAT4
 from .. import build as b
 from ..fog import FOG_DEPTH, fog_factor, fog_mode
+from ..program_builder import ProgramBuilder, UniformValue
+from ..read import PassStates
 from ..states import enum_name
+from .transform import Transforms
 
 if TYPE_CHECKING:
     from .program import FixedVertex
@@ -51,3 +54,19 @@ def emit_vertex_fog(fv: FixedVertex, clip: Expr, specular: Expr | None) -> None:
 
     v.emit(Comment(f"fog factor (vertex mode {enum_name('FOG', value)})", span))
     v.emit(Assign(v.output("FOG0", FLOAT), fog_factor(uniform, value, d), span=span))
+
+
+def with_fog_depth(states: PassStates, program: Program, constants: dict[str, UniformValue]) -> Program:
+    """A copy of a compiled vertex shader that also hands table fog its depth: the w of its POSITION output,
+    or z when ProjectionTransform is orthogonal (D3D9 decides by that state even under a vertex shader)."""
+    out = program.output("POSITION0")
+    mode = fog_mode(states)
+    if not states.boolean("FogEnable") or mode is None or mode[0] != "table" or out is None \
+            or out.type != FLOAT4 or program.output(FOG_DEPTH) is not None:
+        return program
+    ortho = Transforms(states).is_orthogonal()
+    v = ProgramBuilder.extending(program, constants)
+    v.emit(Comment(f"table fog: the pixel's {'z' if ortho else 'w'} (POSITION.{'z' if ortho else 'w'})",
+                   states.span("FogTableMode")))
+    v.emit(Assign(v.output(FOG_DEPTH, FLOAT), b.swz(b.ref(out), "z" if ortho else "w")))
+    return v.finish()
