@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..diagnostics import EffectError
 from ..ir.module import ParamRef, RenderState
 from .read import PassStates, pad_rgba
 from .states import ENUMS
@@ -32,7 +33,15 @@ def lower_render_state(states: PassStates) -> RenderState:
         point_size_max=_number(states, "PointSize_Max"),
         point_sprite=states.boolean("PointSpriteEnable"),
         flat_shading=states.integer("ShadeMode") == ENUMS["SHADE"]["FLAT"],
+        fill_mode=_fill_mode(states),
     )
+
+
+def _fill_mode(states: PassStates) -> int:
+    mode = states.integer("FillMode")
+    if mode not in ENUMS["FILL"].values():
+        raise EffectError(f"FillMode = {mode} is not a fill mode (POINT, WIREFRAME, SOLID)", states.span("FillMode"))
+    return mode
 
 
 def _number(states: PassStates, name: str) -> float:

@@ -375,7 +375,6 @@ _IGNORED = [
     IgnoredState("TwoSidedStencilMode", (0,), note="there is no stencil buffer"),
     *_ignored_family(["CCW_StencilFail", "CCW_StencilZFail", "CCW_StencilPass", "CCW_StencilFunc"],
                      enabled_by="TwoSidedStencilMode"),
-    IgnoredState("FillMode", (ENUMS["FILL"]["SOLID"],), note="triangles are filled"),
     IgnoredState("DitherEnable", (0,), note="an 8-bit-per-channel target is written without dithering"),
     IgnoredState("LastPixel", (1,), note="lines end where the rasterizer's rule ends them"),
     *_ignored_family([f"Wrap{n}" for n in range(16)], harmless=(0,),

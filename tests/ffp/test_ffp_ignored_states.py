@@ -24,8 +24,6 @@ def warnings_for(states: dict[str, object], vertex: object = None, **kw) -> list
 @pytest.mark.parametrize(("state", "value", "harmless"), [
     ("SeparateAlphaBlendEnable", True, False),
     ("StencilEnable", True, False),
-    ("FillMode", "WIREFRAME", "SOLID"),
-    ("FillMode", "POINT", "SOLID"),
     ("DitherEnable", True, False),
     ("MultiSampleAntialias", True, False),
     ("SRGBTexture[0]", True, False),
@@ -71,7 +69,7 @@ def test_fixed_vertex_only_states_do_not_warn_under_a_vertex_shader() -> None:
     # D3D9 reads Lighting and ColorVertex only in the fixed-function vertex stage.
     assert not any("not emulated" in w for w in warnings_for({"ColorVertex": False, "Lighting": True},
                                                              vertex="hlsl"))
-    assert any("FillMode is not emulated" in w for w in warnings_for({"FillMode": "WIREFRAME"}, vertex="hlsl"))
+    assert any("StencilEnable is not emulated" in w for w in warnings_for({"StencilEnable": True}, vertex="hlsl"))
 
 
 def test_ignored_state_naming_a_parameter_reads_its_initializer() -> None:

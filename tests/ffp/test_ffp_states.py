@@ -171,3 +171,14 @@ def test_the_documented_state_list_is_the_table():
 
     doc = (Path(__file__).parents[2] / "docs" / "effect-format.md").read_text()
     assert state_list_markdown() in doc
+
+
+def test_fill_mode_reaches_the_rasterizer_state():
+    from ffpipe.ffp.states import ENUMS
+
+    for name in ("POINT", "WIREFRAME", "SOLID"):
+        _, p, diags = lower({"FillMode": name})
+        assert p.render.fill_mode == ENUMS["FILL"][name]  # D3DFILL_POINT 1, WIREFRAME 2, SOLID 3
+        assert not any("FillMode" in w for w in diags.warnings)
+    with pytest.raises(EffectError, match="FillMode = 7 is not a fill mode"):
+        lower({"FillMode": 7})
