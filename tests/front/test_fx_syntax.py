@@ -486,3 +486,11 @@ def test_two_parameters_on_one_register_warn():
     heads = [w.splitlines()[0] for w in diagnostics.warnings]
     assert heads == ["t.fx:4:21: warning: register c6 of 'B' is also bound to 'M'",
                      "t.fx:5:24: warning: register c13 of 'C' is also bound to 'R'"]
+
+
+def test_run_time_component_and_row_indices_select_and_clamp():
+    text = effect_with("float4x4 M = {1,2,3,4, 5,6,7,8, 9,10,11,12, 13,14,15,16};", (
+        "    float4 v = float4(10, 20, 30, 40);\n"
+        "    int k = p.x * 8;\n"                         # int(0.25 * 8) = 2
+        "    c = float4(v[k], v[k + 5], v[-k], M[k + 1].y);"))   # 30, v[7] -> 40, v[-2] -> 10, M[3].y = 14
+    assert color(text) == [30.0, 40.0, 10.0, 14.0]

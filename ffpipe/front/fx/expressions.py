@@ -124,16 +124,19 @@ class ExpressionLowerer(LowererBase, ABC):
             t = base.type
             if t.is_array:
                 return self._element(base, node, scope, ctx)
+            if not (t.is_matrix or t.is_vector):
+                raise EffectError(f"{t} cannot be indexed", node.span)
+            index = self.value(node.index, scope, ctx)
+            if not isinstance(index, Const):
+                return self._run_time_component(base, index, node.index.span)
             if t.is_matrix:
                 i = self._const_index(node.index, t.rows, str(t))
                 row = vec(t.cols, t.base)
                 if isinstance(base, Const):
                     return Const(row, base.value[i * t.cols : (i + 1) * t.cols])
                 return ir.Index(base, i, row)
-            if t.is_vector:
-                i = self._const_index(node.index, t.size, str(t))
-                return swizzle(base, (i,))
-            raise EffectError(f"{t} cannot be indexed", node.span)
+            i = self._const_index(node.index, t.size, str(t))
+            return swizzle(base, (i,))
         if isinstance(node, ast.CallExpr):
             return self._call(node, scope, ctx)
         if isinstance(node, ast.ConstructExpr):
@@ -245,6 +248,21 @@ class ExpressionLowerer(LowererBase, ABC):
             )
         comps = swizzle_components(node.name, t.size, t, node.name_span)
         return swizzle(base, comps)
+
+    def _run_time_component(self, base: Expr, index: Expr, span: Span) -> Expr:
+        """`v[i]` or `M[i]` with a run-time `i`: a chain of selects, the last component (or row) for any index
+        past the end and the first for a negative one, as an array read clamps."""
+        t = base.type
+        if index.type.shape != () or index.type.is_sampler:
+            raise EffectError(f"an index must be a scalar, got {index.type}", span)
+        i = convert(index, INT)
+        count = t.rows if t.is_matrix else t.size
+        parts: list[Expr] = ([ir.Index(base, k, vec(t.cols, t.base)) for k in range(count)] if t.is_matrix
+                             else [swizzle(base, (k,)) for k in range(count)])
+        result = parts[-1]
+        for k in range(count - 2, -1, -1):
+            result = Select(binary("<=", i, Const(INT, (float(k),)), span, self.diagnostics), parts[k], result)
+        return result
 
     def _const_index(self, node: ast.Expr, size: int, what: str) -> int:
         value = self.value(node, Scope(), None)
