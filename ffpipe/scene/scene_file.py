@@ -158,10 +158,12 @@ class _Reader:
             textures = mapping(fields["textures"], f"the textures of {what}")
             draw.textures = {k: self.file(t, "texture image") for k, t in textures.items()}
             draw.where.update({f"textures.{k}": fields["textures"].key_span(k) for k in textures})
-        if draw.fixed_function and (draw.parameters or draw.textures):
-            key = "parameters" if draw.parameters else "textures"
-            raise EffectError(f"a draw with 'effect: null' has no {key}; bind textures with the device state "
-                              "(Texture[0]: FILE)", v.key_span(key))
+        if draw.fixed_function and draw.parameters:
+            raise EffectError("a draw with 'effect: null' has no parameters: it draws with the device state "
+                              "alone", v.key_span("parameters"))
+        if draw.fixed_function and draw.textures:
+            raise EffectError("a draw with 'effect: null' has no effect textures; bind images with the device "
+                              "state (Texture[0]: FILE)", v.key_span("textures"))
         if "states" in fields:
             draw.states = device_states(fields["states"], f"the states of {what}", self.texture_file)
         self.geometry(draw, fields, v, what)

@@ -266,6 +266,24 @@ CASES = [
      "s.yaml:4:16: error: a draw with 'effect: null' has no technique\n"
      "        technique: T\n"
      "                   ^"),
+    ("draws:\n  - mesh: quad\n    effect: null\n    parameters: {Tint: 1}\n",
+     "s.yaml:4:5: error: a draw with 'effect: null' has no parameters: it draws with the device state alone\n"
+     "        parameters: {Tint: 1}\n"
+     "        ^~~~~~~~~~"),
+    ("device:\n  Sampler[0]: S\ndraws: [{mesh: quad}]\n",
+     "s.yaml:2:15: error: Sampler[0] binds an effect's sampler_state, which a scene has none of; set the "
+     "sampler states themselves (MinFilter[0], AddressU[0], ...)\n"
+     "      Sampler[0]: S\n"
+     "                  ^"),
+    ("draws:\n  - vertices:\n      format: [POSITION]\n",
+     "s.yaml:3:7: error: vertices need 'data'\n"
+     "          format: [POSITION]\n"
+     "          ^"),
+    ("draws:\n  - vertices:\n      format: [POSITION]\n      data: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"
+     "    indices: [0, 1.5, 2]\n",
+     "s.yaml:5:18: error: an index must be a whole number, got '1.5'\n"
+     "        indices: [0, 1.5, 2]\n"
+     "                     ^~~"),
     ("size: [640]\ndraws: [{mesh: quad}]\n",
      "s.yaml:1:7: error: size is [width, height], got 1 numbers\n"
      "    size: [640]\n"
