@@ -62,6 +62,16 @@ CASES = {
     # The effect's quad (x 100..300) shows its TextureFactor 0xff00ff00; the next quad (x 350..550), drawn
     # without an effect, shows its diffuse 0xff0000ff: the effect's ColorArg1/TextureFactor did not persist.
     "effect_states": [((200, 200), (0, 255, 0, 255)), ((450, 200), (0, 0, 255, 255)), ((320, 200), BLACK)],
+    # Points cover the PointSize x PointSize pixels around their position: size 1 at (100, 100) is that pixel
+    # alone; size 4 at (300, 100) covers [298, 302) in x and y. Lines follow the diamond-exit rule: the strip's
+    # row segment (50, 200) -> (250, 200) covers x 50..249 of row 200 (the end pixel is left to the next
+    # segment), the column segment (250, 200) -> (250, 300) covers y 200..299 of column 250.
+    "points_lines": [((100, 100), (255, 0, 0, 255)), ((101, 100), BLACK), ((99, 100), BLACK), ((100, 101), BLACK),
+                     ((200, 100), (0, 255, 0, 255)), ((298, 98), (0, 0, 255, 255)), ((301, 101), (0, 0, 255, 255)),
+                     ((302, 100), BLACK), ((297, 100), BLACK), ((300, 102), BLACK),
+                     ((50, 200), (255, 255, 255, 255)), ((249, 200), (255, 255, 255, 255)),
+                     ((250, 200), (255, 255, 255, 255)), ((49, 200), BLACK), ((150, 201), BLACK), ((150, 199), BLACK),
+                     ((250, 299), (255, 255, 255, 255)), ((250, 300), BLACK), ((251, 250), BLACK)],
     # Directional light along +z onto a quad whose normal is (0, 0, -1): L = -direction, N.L = 1. No vertex
     # colour, so the material: diffuse = Ma * Ambient + Md * Ld * N.L = 32/255 + (0.4, 0.2, 0.6):
     # 32 + 102 = 134, 32 + 51 = 83, 32 + 153 = 185; alpha Md.a = 1. The quad covers clip x, y in [-0.5, 0.5),
