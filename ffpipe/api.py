@@ -214,28 +214,40 @@ def threshold_and_reason(threshold: int | None) -> tuple[int, str]:
 
 def verify(effect: Effect | None, options: RenderOptions, threshold: int | None = None, *,
            diagnostics: Diagnostics | None = None) -> list[VerifyResult]:
-    """Render every selected technique (or the scene's whole frame) on both back ends and compare them
-   .
+    """Render every selected technique (or the scene's whole frame) on both back ends and compare them.
 
     Each back end draws twice, with the user's clear colour and with PROBE_CLEAR, so that coverage is known
-    exactly; neither back end ever stands in for the other.
+    exactly; neither back end ever stands in for the other. Without `threshold` the interpreter's image
+    comes from the bounded interpreter (the same bytes), whose per-pixel bounds decide the verdict.
     """
+    from .raster.bounded import render_bounded
+    from .verify.provenance import explain, largest_bound
+
     gpu, interp = backend("gpu"), backend("interp")
     renderer = getattr(gpu, "renderer", "unknown")
     exact = "llvmpipe" in renderer.lower()
+    flat = threshold
     threshold, reason = threshold_and_reason(threshold)
     results = []
     for tech, passes in targets(effect, options):
         frame = build(effect, options, tech, passes, diagnostics)
         probe = replace(frame, clear_color=PROBE_CLEAR)
-        images = {b.name: (b.render(frame), b.render(probe)) for b in (gpu, interp)}
+        bounded = render_bounded(frame) if flat is None else None
+        images = {"gpu": (gpu.render(frame), gpu.render(probe)),
+                  "interp": (interp.render(frame) if bounded is None else bounded.image, interp.render(probe))}
         cov = {name: coverage_from_two_clears(img, img_probe, frame.clear_color, PROBE_CLEAR)
                for name, (img, img_probe) in images.items()}
         comparison = compare_images(images["gpu"][0], images["interp"][0], threshold=threshold,
                                     coverage_gpu=cov["gpu"], coverage_interp=cov["interp"],
-                                    exact_coverage=exact, threshold_reason=reason)
+                                    exact_coverage=exact,
+                                    threshold_reason=reason if bounded is None else explain(bounded),
+                                    bound=None if bounded is None else bounded.bound,
+                                    ambiguous=None if bounded is None else bounded.ambiguous,
+                                    drawn_interp=None if bounded is None else bounded.drawn)
         meta = {**_labels(effect, options, tech, passes), "renderer": renderer,
                 "rasterizer_model": RASTERIZER_MODEL, "pixel_center": options.pixel_center}
+        if bounded is not None:
+            meta["largest_bound"] = largest_bound(bounded)
         results.append(VerifyResult(meta["technique"] or "scene", meta["passes"], comparison,
                                     images["gpu"][0], images["interp"][0], meta))
     return results

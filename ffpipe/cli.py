@@ -183,6 +183,8 @@ def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
     from .verify.report import summary_text, write_report
 
     effect, options = _drawn(args, diag)
+    if args.self_test:
+        return _self_test(effect, options)
     results = api.verify(effect, options, args.threshold, diagnostics=diag)
     for r in results:
         if args.report:
@@ -198,6 +200,23 @@ def cmd_verify(args: argparse.Namespace, diag: Diagnostics) -> int:
                 print(f"== technique {r.technique} ({', '.join(r.passes)})")
             print(summary_text(r.comparison, r.meta))
     return EXIT_FAIL if _overall(results) == "fail" else EXIT_OK
+
+
+def _self_test(effect, options: api.RenderOptions) -> int:
+    """`verify --self-test`: each known fault injected in turn must make the verdict FAIL."""
+    from .verify.mutations import FAULTS, self_test, summary
+
+    if effect is None:
+        raise UsageError("--self-test verifies an effect's techniques one by one: give an effect, not a scene")
+    clean, faults = self_test(effect, options)
+    for r in clean:
+        print(f"unmodified {r.technique}: {r.comparison.verdict.upper()}")
+    for f in faults:
+        print(f"{f.technique}: {f.fault} ({FAULTS[f.fault]}): {f.outcome} (verdict {f.verdict})")
+    counts = summary(faults)
+    print("faults: " + ", ".join(f"{n} {k}" for k, n in counts.items()))
+    bad = counts["missed"] or any(r.comparison.verdict == "fail" for r in clean)
+    return EXIT_FAIL if bad else EXIT_OK
 
 
 def _overall(results: list[api.VerifyResult]) -> str:
@@ -333,10 +352,12 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("verify", help="render on both back ends and compare")
     _add_render_options(p)
     p.add_argument("--report", metavar="DIR", help="write gpu.png, interp.png, error_mask.png, compare.png, "
-                   "report.json")
+                   "report.json, index.html")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--threshold", type=int, metavar="LSB", help=f"largest |diff| that passes "
-                   f"(default {api.DEFAULT_THRESHOLD})")
+    p.add_argument("--threshold", type=int, metavar="LSB", help="one flat |diff| that passes for every pixel "
+                   "(default: a bound derived per pixel)")
+    p.add_argument("--self-test", action="store_true", help="inject known faults one at a time and show that "
+                   "each makes the verdict FAIL")
     p.set_defaults(run=cmd_verify)
 
     p = sub.add_parser("compare", help="compare two images with the verify report")

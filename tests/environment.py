@@ -45,3 +45,12 @@ def require_glslang() -> str:
         missing("glslangValidator not installed (Debian package glslang-tools)",
                 "glslangValidator is required in CI (Debian package glslang-tools)")
     return tool
+
+
+def require_chromium() -> str:
+    """The path of a headless-capable chromium, or a skip (a failure on CI)."""
+    tool = shutil.which("chromium") or shutil.which("chromium-browser")
+    if tool is None:
+        missing("chromium not installed (Debian package chromium)",
+                "chromium is required in CI to check the verify report page (Debian package chromium)")
+    return tool

@@ -206,15 +206,15 @@ class Sampler:
                 lam = lam + coord[:, 3]
         return self._sample_lod(uv, lam)
 
-    def _sample_lod(self, uv: np.ndarray, lam: np.ndarray) -> np.ndarray:
+    def _levels(self, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        """Per invocation: the mip level, the trilinear weight of the next level (None without it) and
+        whether the filter is the linear one (minification or magnification by the sign of lambda)."""
         st = self.state
         top = len(self.levels) - 1
         base = min(st.max_mip_level, top)
         minify = lam > 0
-        min_linear = st.min_filter != TEXF["POINT"]
-        mag_linear = st.mag_filter != TEXF["POINT"]
         if st.mip_filter == TEXF["NONE"] or top == 0:
-            levels = np.full(uv.shape[0], base, dtype=np.int64)
+            levels = np.full(lam.shape[0], base, dtype=np.int64)
             frac = None
         else:
             clamped = np.clip(np.nan_to_num(lam, nan=0.0), base, top)
@@ -225,7 +225,10 @@ class Sampler:
             else:
                 levels = np.floor(clamped).astype(np.int64)
                 frac = (clamped - levels).astype(F32)
-        linear = np.where(minify, min_linear, mag_linear)
+        return levels, frac, np.where(minify, st.min_filter != TEXF["POINT"], st.mag_filter != TEXF["POINT"])
+
+    def _sample_lod(self, uv: np.ndarray, lam: np.ndarray) -> np.ndarray:
+        levels, frac, linear = self._levels(lam)
         if linear.all() or not linear.any():  # one filter for everybody: no regrouping
             return self._sample_levels(uv, levels, frac, bool(linear.all()))
         out = np.empty((uv.shape[0], 4), dtype=F32)

@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .compare import CHANNELS, Comparison
+from .compare import AMBIGUOUS_GAP, CHANNELS, Comparison
+from .page import report_page
 
 # Error mask colours (RGB), in the order they are painted (later wins).
 MASK_EQUAL = (0, 0, 0)
@@ -24,9 +25,10 @@ MASK_WITHIN = (128, 128, 128)
 MASK_OVER = (255, 0, 0)
 MASK_GPU_ONLY = (0, 0, 255)
 MASK_INTERP_ONLY = (255, 255, 0)
-MASK_LEGEND = ("mask: black equal, grey within threshold, red over threshold, "
-               "blue covered by GPU only, yellow covered by interpreter only")
-REPORT_FILES = ("gpu.png", "interp.png", "error_mask.png", "compare.png", "report.json")
+MASK_AMBIGUOUS = (0, 200, 0)
+MASK_LEGEND = ("mask: black equal, grey within bound, green ambiguous and accepted (another admissible texel "
+               "or level), red over bound, blue covered by GPU only, yellow covered by interpreter only")
+REPORT_FILES = ("gpu.png", "interp.png", "error_mask.png", "compare.png", "report.json", "index.html")
 
 PANEL_MIN = 256  # small renders are enlarged (nearest) to at least this many pixels across
 FONT_SIZE = 15
@@ -38,11 +40,15 @@ def error_mask(comparison: Comparison) -> np.ndarray:
     d = comparison.pixel_diff
     mask = np.zeros((*d.shape, 3), dtype=np.uint8)
     mask[(d > 0) & ~comparison.over] = MASK_WITHIN
+    if comparison.ambiguous is not None:
+        mask[comparison.ambiguous & ~comparison.over & (d > AMBIGUOUS_GAP)] = MASK_AMBIGUOUS
     mask[comparison.over] = MASK_OVER
     if comparison.coverage_gpu is not None and comparison.coverage_interp is not None:
         cg, ci = comparison.coverage_gpu, comparison.coverage_interp
+        amb = comparison.ambiguous if comparison.ambiguous is not None else np.zeros_like(cg)
         mask[cg & ~ci] = MASK_GPU_ONLY
         mask[ci & ~cg] = MASK_INTERP_ONLY
+        mask[(cg != ci) & amb] = MASK_AMBIGUOUS  # a discard on its threshold: either coverage is admissible
     return mask
 
 
@@ -76,9 +82,11 @@ def caption_lines(comparison: Comparison, meta: dict) -> list[str]:
     c = comparison
     diffs = "  ".join(f"{ch} {c.max_abs_diff[ch]}" for ch in CHANNELS)
     renderer = meta.get("renderer") or c.renderer or "unknown renderer"
+    limit = f"largest bound {c.threshold} LSB" if c.bound is not None else f"threshold {c.threshold} LSB"
     return [
-        f"{c.verdict.upper().replace('_', ' ')}   max |diff| {diffs}   threshold {c.threshold} LSB",
-        f"over threshold: {c.over_interior} interior, {c.over_edge} edge;  coverage mismatch: "
+        f"{c.verdict.upper().replace('_', ' ')}   max |diff| {diffs}   {limit}",
+        f"over {'bound' if c.bound is not None else 'threshold'}: {c.over_interior} interior, {c.over_edge} edge;  "
+        f"ambiguous accepted: {c.ambiguous_accepted};  coverage mismatch: "
         + (str(c.coverage_mismatch["pixels"]) if c.coverage_mismatch is not None else "unknown"),
         f"renderer: {renderer}",
         MASK_LEGEND + ". Panels show RGB; alpha is compared too.",
@@ -153,6 +161,7 @@ def write_report(directory: str | Path, comparison: Comparison, gpu_img: np.ndar
         data = report_dict(comparison, meta)
         data["error_mask_legend"] = MASK_LEGEND
         (tmp / "report.json").write_text(json.dumps(data, indent=2, default=_jsonable) + "\n")
+        (tmp / "index.html").write_text(report_page(comparison, gpu_img, interp_img, data))
         for name in REPORT_FILES:
             os.replace(tmp / name, target / name)
     finally:
@@ -179,10 +188,15 @@ def summary_text(comparison: Comparison, meta: dict | None = None) -> str:
         + (" (exact coverage expected)" if c.exact_coverage else ""),
         f"size: {w}x{h} ({pixels} pixels)",
         "max |diff| per channel: " + "  ".join(f"{ch} {c.max_abs_diff[ch]}" for ch in CHANNELS)
-        + f"  (threshold {c.threshold} LSB: {c.threshold_reason})",
+        + (f"  (bounds derived per pixel; {c.threshold_reason})" if c.bound is not None
+           else f"  (threshold {c.threshold} LSB: {c.threshold_reason})"),
         f"histogram of largest channel |diff| (LSB:pixels, top bins): {_top_bins(c.histogram)}",
-        f"pixels over threshold: {c.over_interior} interior, {c.over_edge} edge",
+        f"pixels over {'their bound' if c.bound is not None else 'threshold'}: {c.over_interior} interior, "
+        f"{c.over_edge} edge",
     ]
+    if c.ambiguous is not None:
+        lines.append(f"ambiguous pixels (more than one admissible texel or level): {c.ambiguous_pixels}, "
+                     f"of which {c.ambiguous_accepted} accepted where the GPU chose another")
     if c.coverage_mismatch is None:
         lines.append(f"coverage mismatch: {c.coverage_reason}")
     else:

@@ -67,9 +67,9 @@ def test_verify_fails_when_the_glsl_drops_the_x4_of_modulate4x(monkeypatch):
     c = r.comparison
     assert c.verdict == "fail"
     assert c.over_interior > 1000
-    # The failing pixels are exactly where the GPU image differs by more than the threshold.
-    diff = np.abs(r.gpu.astype(int) - r.interp.astype(int)).max(axis=-1)
-    assert np.array_equal(c.over, diff > c.threshold)
+    # The failing pixels are exactly where a channel of the GPU image differs by more than its bound.
+    diff = np.abs(r.gpu.astype(int) - r.interp.astype(int))
+    assert np.array_equal(c.over, np.any(diff > c.bound, axis=-1))
     # Without the x4, colour is a quarter of the interpreter's wherever nothing saturates.
     lit = (r.interp[..., 0] > 40) & (r.interp[..., 0] < 200) & c.coverage_gpu
     ratio = r.gpu[..., 0][lit].astype(float) / r.interp[..., 0][lit]
@@ -78,16 +78,16 @@ def test_verify_fails_when_the_glsl_drops_the_x4_of_modulate4x(monkeypatch):
 
 def test_verify_fails_when_the_interpreter_image_is_altered(monkeypatch):
     require_gl()
-    from ffpipe.raster import InterpBackend
+    import ffpipe.raster.bounded as bounded
 
-    real_render = InterpBackend.render
+    real_render = bounded.render_bounded
 
-    def altered(self, frame):
-        image = real_render(self, frame).copy()
-        image[60:64, 60:64, 1] ^= 0x40  # a 4x4 block in the middle of the torus, 64 LSB off
-        return image
+    def altered(frame):
+        result = real_render(frame)
+        result.image[60:64, 60:64, 1] ^= 0x40  # a 4x4 block in the middle of the sphere, 64 LSB off
+        return result
 
-    monkeypatch.setattr(InterpBackend, "render", altered)
+    monkeypatch.setattr(bounded, "render_bounded", altered)
     r = api.verify(load(effects_dir() / "velvet.fx"),
                    api.RenderOptions(technique="ColorOnly", size=(128, 128), mesh="sphere"))[0]
     assert r.comparison.verdict == "fail"
