@@ -25,6 +25,7 @@ from ..back.numpy.bounds import NO_LABEL, Bounded, Labels, compile_bounded, eval
 from ..diagnostics import UsageError
 from ..frame import POINTS, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir.module import RenderState
+from ..ir.rewrite import takes_derivatives
 from .assemble import rasterize_draw
 from .coverage import Quads
 from .merge import DEPTH_TESTS, Target, _pick, _sorted_rounds, blend, to_bytes, unit
@@ -117,7 +118,7 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
     raster = rasterize_draw(geometry, pass_.render, pos, wide, frame.size, np.concatenate([flat, flat]), sizes)
     quads = raster.quads
     samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
-    helpers = any(s.needs_derivatives for s in samplers.values())
+    helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
     fsamplers = {name: bounded_sample_fn(s, helpers) for name, s in samplers.items()}
     reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
     sprite_inputs = [v.semantic for v in pass_.fragment.inputs
@@ -139,7 +140,7 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
                                           np.ones(e.shape, dtype=F32))
         if "VPOS0" in inputs:
             bounded_inputs["VPOS0"] = Bounded.exact(inputs["VPOS0"])
-        fres = evaluate_bounded(fprog, bounded_inputs, draw.uniforms, fsamplers, tri.size)
+        fres = evaluate_bounded(fprog, bounded_inputs, draw.uniforms, fsamplers, tri.size, helpers)
         live = np.ones(tri.size, dtype=bool) if covered is None else covered.copy()
         maybe = np.zeros(tri.size, dtype=bool)
         if fres.kill_ambiguous is not None:

@@ -30,8 +30,8 @@ from ...diagnostics import UsageError
 from ...ir import nodes as ir
 from ...ir.types import Type
 from .compile import _ARITH as ARITH
+from .compile import _DDX_FROM, _DDY_FROM, _operand_base, convert_value
 from .compile import _int_divide as int_divide
-from .compile import _operand_base, convert_value
 from .evaluate import _count, _fit_input, _fit_uniform
 from .intrinsics import INTRINSIC_IMPLS
 from .values import align, cast, clamp_index, dtype_of, materialise, rank_of, zeros
@@ -53,6 +53,7 @@ ROUNDING: dict[str, tuple[float, float, float]] = {
     "sin": (0.0, 2.0 ** -20, 2.0 ** -20), "cos": (0.0, 2.0 ** -20, 2.0 ** -20), "tan": (2.0 ** -18, 0.0, 2.0 ** -20),
     "lerp": (2 * ULP, 2 * ULP, 0.0), "smoothstep": (8 * ULP, 0.0, 8 * ULP), "fmod": (4 * ULP, 4 * ULP, 0.0),
     "frac": (0.0, 2 * ULP, 0.0),
+    **{name: (2.0 ** -18, 0.0, 2.0 ** -20) for name in ("acos", "asin", "atan", "atan2", "sinh", "cosh", "tanh")},
 }
 
 
@@ -210,6 +211,7 @@ class BoundContext:
     killed: np.ndarray | None = None
     kill_ambiguous: np.ndarray | None = None
     ambiguous_samples: np.ndarray | None = None  # (N,) bool: some sample had more than one admissible choice
+    quads: bool = False  # invocations come in 2x2 quads (ddx/ddy difference within them)
 
 
 # coord (N, k) float32, its bound (N, k), mode -> (value (N, 4), bound from the coordinate (N,), the filter's
@@ -340,7 +342,30 @@ class BoundCompiler:
 
         return run
 
+    def _derivative(self, e: ir.Call) -> BExpr:
+        """ddx/ddy: the difference of two invocations of a quad, so the sum of their bounds."""
+        arg = self.expr(e.args[0])
+        later, earlier = _DDX_FROM if e.func == "ddx" else _DDY_FROM
+        shape, label = e.type.shape, self.label
+
+        def run(ctx: BoundContext) -> Bounded:
+            x = arg(ctx).broadcast((ctx.n, *shape)).map(np.array)
+            x = Bounded(cast(x.v, "float"), x.e, x.src, x.amp, x.gain)
+            if not ctx.quads or ctx.n % 4:
+                return Bounded.exact(np.zeros_like(x.v))
+            q = x.map(lambda a: a.reshape(ctx.n // 4, 4, *shape))
+            v = (q.v[:, later] - q.v[:, earlier]).reshape(x.v.shape)
+            terms = [(q.e[:, k].reshape(x.v.shape), q.map(lambda a, k=k: a[:, k].reshape(x.v.shape)))
+                     for k in (later, earlier)]
+            err, src, amp, gain = combine(v.shape, label, terms, rounding("-", v, [q.v[:, later].reshape(v.shape),
+                                                                                   q.v[:, earlier].reshape(v.shape)]))
+            return Bounded(v, err, src, amp, gain)
+
+        return run
+
     def _call(self, e: ir.Call) -> BExpr:
+        if e.func in ir.DERIVATIVES:
+            return self._derivative(e)
         impl = INTRINSIC_IMPLS.get(e.func)
         if impl is None:
             raise TypeError(f"bound evaluator: unknown intrinsic {e.func!r}")
@@ -865,8 +890,9 @@ class BoundedResult:
 
 def evaluate_bounded(compiled: BoundedProgram, inputs: Mapping[str, Bounded | np.ndarray],
                      uniforms: Mapping[str, np.ndarray], samplers: Mapping[str, BoundedSampleFn] | None = None,
-                     count: int | None = None) -> BoundedResult:
-    """Evaluate with bounds; inputs may carry their own (a plain array is exact). Uniforms are exact."""
+                     count: int | None = None, quads: bool = False) -> BoundedResult:
+    """Evaluate with bounds; inputs may carry their own (a plain array is exact). Uniforms are exact.
+    `quads` as in `evaluate`: invocations come 4 by 4 in quad order, for ddx/ddy."""
     program = compiled.program
     vals: dict[ir.Var, Bounded] = {}
     for var in program.inputs:
@@ -887,7 +913,7 @@ def evaluate_bounded(compiled: BoundedProgram, inputs: Mapping[str, Bounded | np
         vals[var] = Bounded.exact(_fit_uniform(var.name, uniforms[var.name], var.type))
     for var in (*program.outputs, *program.locals):
         vals.setdefault(var, Bounded.exact(zeros(var.type)))
-    ctx = BoundContext(n=n, vals=vals, samplers=dict(samplers or {}))
+    ctx = BoundContext(n=n, vals=vals, samplers=dict(samplers or {}), quads=quads)
     with np.errstate(all="ignore"):
         compiled.body(ctx, None)
     outputs = {}
