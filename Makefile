@@ -39,6 +39,7 @@ fuzz-verify: $(BIN)/ffpipe
 
 bench: $(BIN)/ffpipe
 	$(BIN)/python benchmarks/run.py
+	$(BIN)/python benchmarks/mesh_load.py
 
 clean:
 	rm -rf $(VENV) out build *.egg-info

@@ -59,11 +59,16 @@ def _corners(lines: list[bytes]) -> np.ndarray | None:
 
 def read_obj(path: Path) -> ObjMesh | None:
     """The mesh of an OBJ file in the regular form described above, or None for any other form."""
-    lines = path.read_bytes().replace(b"\r", b"").split(b"\n")
-    positions = _numbers([ln[2:] for ln in lines if ln.startswith(b"v ")], 3, (3, 4, 6))
-    uv = _numbers([ln[3:] for ln in lines if ln.startswith(b"vt ")], 2, (2, 3))
-    normals = _numbers([ln[3:] for ln in lines if ln.startswith(b"vn ")], 3, (3,))
-    corners = _corners([ln[2:] for ln in lines if ln.startswith(b"f ")])
+    groups: dict[bytes, list[bytes]] = {b"v": [], b"vt": [], b"vn": [], b"f": []}
+    for line in path.read_bytes().replace(b"\r", b"").split(b"\n"):
+        head, _, rest = line.partition(b" ")
+        group = groups.get(head)
+        if group is not None:
+            group.append(rest)
+    positions = _numbers(groups[b"v"], 3, (3, 4, 6))
+    uv = _numbers(groups[b"vt"], 2, (2, 3))
+    normals = _numbers(groups[b"vn"], 3, (3,))
+    corners = _corners(groups[b"f"])
     if positions is None or uv is None or normals is None or corners is None or not len(positions):
         return None
     v, t, n = (corners[:, :, k].reshape(-1) for k in range(3))
