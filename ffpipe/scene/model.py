@@ -81,7 +81,8 @@ class SceneDraw:
 class Scene:
     """A render target of `size` (width, height) cleared to `clear` (RGBA; depth to 1), `camera` (None: the
     built-in camera of the first mesh drawn, or identity), the `device` state set before the draws, and the
-    `draws` in order. `base_dir` anchors relative mesh paths; `source` names the scene in messages."""
+    `draws` in order. `base_dir` anchors relative mesh paths; `path` is the scene file (None when built in
+    code)."""
 
     size: tuple[int, int] = (640, 480)
     clear: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
