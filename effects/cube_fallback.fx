@@ -2,9 +2,9 @@
 // pixel shader; the second, for hardware without cube maps, uses the fixed-function sphere map. The
 // application draws the first technique that validates (D3DX FindNextValidTechnique).
 //
-// ffpipe has 2D samplers only, so `texCUBE` makes CubeReflection invalid: ffpipe reports it and draws
-// SphereFallback, which reads env_sphere.dds (X8R8G8B8). env_cube.dds (six A8R8G8B8 faces) is loaded
-// whole for the day cube samplers exist.
+// ffpipe samples cube maps, so CubeReflection is valid and drawn: the reflected eye ray reads env_cube.dds
+// (six A8R8G8B8 faces, one flat colour each, so the face a pixel reads shows). SphereFallback, which reads
+// env_sphere.dds (X8R8G8B8), is kept for `--technique SphereFallback` and is verified too.
 
 float4x4 WorldViewProj : WorldViewProjection;
 float4x4 World         : World;

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from collections import OrderedDict
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -11,8 +12,10 @@ import numpy as np
 from ..back.glsl import GlslPass, conventions, emit_pass
 from ..back.glsl.emit import Shading
 from ..diagnostics import FfpipeError
+from ..ffp.states import ENUMS
 from ..frame import LINES, POINTS, TRIANGLES, DrawPass, Frame, TextureImage, half_pixel_offset
 from ..ir.module import Pass, SamplerState
+from . import gl as gl_enums
 from . import render_state, textures
 from .context import get_context, get_gl
 from .mesh import MeshBuffers
@@ -22,6 +25,7 @@ from .samplers import SamplerCache
 TARGET = "glsl330"
 _MODES = {TRIANGLES: 0x0004, LINES: 0x0001, POINTS: 0x0000}  # GL_TRIANGLES, GL_LINES, GL_POINTS
 _GLSL_CACHE_SIZE = 256
+_CLAMP = ENUMS["TADDRESS"]["CLAMP"]
 _UNBOUND_STATE = SamplerState()  # point, wrap: the 1x1 black texel whatever the coordinate
 
 
@@ -34,6 +38,9 @@ class _Runtime:
         self.programs = ProgramCache(self.ctx)
         self.samplers = SamplerCache(self.ctx, self.gl)
         self.unbound = textures.unbound_texture(self.ctx, self.gl)
+        self.unbound_cube = textures.unbound_cube(self.ctx, self.gl)
+        # moderngl turns seamless cube filtering on; D3D9 filters each face on its own, as the interpreter does.
+        self.gl.glDisable(gl_enums.TEXTURE_CUBE_MAP_SEAMLESS)
         self._framebuffers: dict[tuple[int, int], Any] = {}
         self._glsl: OrderedDict[tuple, tuple[Any, Any, GlslPass]] = OrderedDict()
 
@@ -149,11 +156,21 @@ class GpuBackend:
                 continue
             member.value = unit
             if bound.image is None:
-                rt.unbound.use(unit)
+                cube = any(s.name == var_name and s.type.base == "samplerCUBE" for s in glsl_samplers(draw.pass_))
+                (rt.unbound_cube if cube else rt.unbound).use(unit)
                 rt.samplers.get(_UNBOUND_STATE).use(unit)
                 continue
             uploaded[id(bound.image)].use(unit)
-            rt.samplers.get(bound.state).use(unit)
+            rt.samplers.get(face_state(bound.state) if bound.image.kind == "cube" else bound.state).use(unit)
+
+
+def glsl_samplers(pass_: Pass) -> list:
+    return [s for p in (pass_.vertex, pass_.fragment) if p is not None for s in p.samplers]
+
+
+def face_state(state: SamplerState) -> SamplerState:
+    """A cube map's faces are read with CLAMP whatever AddressU/V say (the interpreter does the same)."""
+    return replace(state, address_u=_CLAMP, address_v=_CLAMP)
 
 
 def _image(image: TextureImage) -> TextureImage:

@@ -1,6 +1,6 @@
 """The few raw GL entry points moderngl does not wrap (mirror address modes, LOD state, blend colour, the
-point-sprite coordinate origin, the point polygon mode), loaded through eglGetProcAddress so they dispatch
-to the current EGL context."""
+point-sprite coordinate origin, the point polygon mode, cube map mip levels, seamless cube filtering), loaded
+through eglGetProcAddress so they dispatch to the current EGL context."""
 
 from __future__ import annotations
 
@@ -11,6 +11,9 @@ from ..diagnostics import EnvironmentUnavailable
 
 # Enums used with these entry points (values from the GL registry).
 TEXTURE_2D = 0x0DE1
+TEXTURE_CUBE_MAP, TEXTURE_CUBE_MAP_POSITIVE_X = 0x8513, 0x8515  # the six face targets follow +X in D3D9 order
+RGBA, UNSIGNED_BYTE = 0x1908, 0x1401
+TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
 TEXTURE_MAG_FILTER, TEXTURE_MIN_FILTER = 0x2800, 0x2801
 TEXTURE_WRAP_S, TEXTURE_WRAP_T, TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
 TEXTURE_BORDER_COLOR = 0x1004
@@ -27,10 +30,12 @@ _SIGNATURES = {
     "glSamplerParameterf": (None, _u, _u, _f),
     "glSamplerParameterfv": (None, _u, _u, ctypes.POINTER(_f)),
     "glTexParameteri": (None, _u, _u, _i),
+    "glTexSubImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p),
     "glBlendColor": (None, _f, _f, _f, _f),
     "glPointParameteri": (None, _u, _i),
     "glPolygonMode": (None, _u, _u),
     "glGetError": (_u,),
+    "glDisable": (None, _u),
 }
 
 

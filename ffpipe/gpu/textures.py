@@ -22,6 +22,8 @@ def _check_level(level: np.ndarray, index: int) -> np.ndarray:
 
 def upload(ctx: Any, gl: GL, image: TextureImage) -> Any:
     """A moderngl texture holding every level of `image` (levels 1.. only when present)."""
+    if image.kind == "cube":
+        return upload_cube(ctx, gl, image)
     levels = [_check_level(level, i) for i, level in enumerate(image.levels)]
     base = levels[0]
     texture = ctx.texture((base.shape[1], base.shape[0]), 4, base.tobytes(), alignment=1)
@@ -36,6 +38,35 @@ def upload(ctx: Any, gl: GL, image: TextureImage) -> Any:
     return texture
 
 
+def upload_cube(ctx: Any, gl: GL, image: TextureImage) -> Any:
+    """A GL cube map of a "cube" image: face k of each (6, H, W, 4) level goes to GL's face target k, since GL
+    orders its faces +X, -X, +Y, -Y, +Z, -Z as D3D9 does and picks faces and face (s, t) by the same rules."""
+    levels = [np.ascontiguousarray(level) for level in image.levels]
+    for i, level in enumerate(levels):
+        if level.ndim != 4 or level.shape[0] != 6:
+            raise FfpipeError(f"cube map level {i} must be (6, H, W, 4) uint8, not {level.shape}")
+        for face in level:
+            _check_level(face, i)
+    base = levels[0]
+    texture = ctx.texture_cube((base.shape[2], base.shape[1]), 4, base.tobytes(), alignment=1)
+    texture.use(0)
+    if len(levels) > 1:
+        texture.build_mipmaps(0, len(levels) - 1)  # allocates the levels; their contents are replaced here
+        for i, level in enumerate(levels[1:], start=1):
+            for face in range(6):
+                data = np.ascontiguousarray(level[face])
+                gl.glTexSubImage2D(glenum.TEXTURE_CUBE_MAP_POSITIVE_X + face, i, 0, 0, data.shape[1], data.shape[0],
+                                   glenum.RGBA, glenum.UNSIGNED_BYTE, data.ctypes.data)
+    gl.glTexParameteri(glenum.TEXTURE_CUBE_MAP, glenum.TEXTURE_BASE_LEVEL, 0)
+    gl.glTexParameteri(glenum.TEXTURE_CUBE_MAP, glenum.TEXTURE_MAX_LEVEL, len(levels) - 1)
+    return texture
+
+
 def unbound_texture(ctx: Any, gl: GL) -> Any:
     texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 4)
     return upload(ctx, gl, TextureImage([texel]))
+
+
+def unbound_cube(ctx: Any, gl: GL) -> Any:
+    texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 1, 4)
+    return upload_cube(ctx, gl, TextureImage([np.repeat(texel, 6, axis=0)], "cube"))

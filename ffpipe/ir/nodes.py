@@ -199,10 +199,12 @@ SAMPLE_MODES = ("plain", "proj", "bias", "lod")
 
 @dataclass(eq=False)
 class Sample(Expr):
-    """A 2D texture read through a sampler variable; result float4 RGBA in [0, 1].
+    """A texture read through a sampler variable; result float4 RGBA in [0, 1].
 
-    mode 'plain': coord is float2 (u, v); 'proj': float4, sample at (x/w, y/w); 'bias' / 'lod': float4 with the
-    LOD bias / explicit level in w. (u, v) = (0, 0) is the top-left of the stored image.
+    Through a 2D sampler, mode 'plain': coord is float2 (u, v); 'proj': float4, sample at (x/w, y/w); 'bias' /
+    'lod': float4 with the LOD bias / explicit level in w. (u, v) = (0, 0) is the top-left of the stored image.
+    Through a samplerCUBE, coord is a float3 direction for 'plain' and (x, y, z, w) for the others: 'proj'
+    reads direction xyz / w, 'bias' / 'lod' the direction xyz with the bias / level in w.
     """
 
     sampler: Var

@@ -1,4 +1,4 @@
-"""IR value types: scalars, vectors and matrices of float/int/bool, 2D samplers, and arrays of them.
+"""IR value types: scalars, vectors and matrices of float/int/bool, samplers (2D, cube, volume), and arrays.
 
 Shapes follow HLSL: a vector is `(n,)`, a matrix `floatRxC` is `(R, C)` (R rows of C columns), a scalar `()`.
 An array type (`float4 C[4]`) is its element's base and shape with a `length`; arrays have one dimension and
@@ -9,7 +9,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-BASES = ("float", "int", "bool", "sampler")
+# "sampler" is a 2D sampler; "samplerCUBE" and "sampler3D" read cube maps and volume textures.
+SAMPLER_BASES = ("sampler", "samplerCUBE", "sampler3D")
+BASES = ("float", "int", "bool", *SAMPLER_BASES)
 
 
 @dataclass(frozen=True)
@@ -49,7 +51,7 @@ class Type:
 
     @property
     def is_sampler(self) -> bool:
-        return self.base == "sampler"
+        return self.base in SAMPLER_BASES
 
     @property
     def size(self) -> int:
@@ -74,7 +76,7 @@ class Type:
         if self.is_array:
             return f"{self.element}[{self.length}]"
         if self.is_sampler:
-            return "sampler2D"
+            return "sampler2D" if self.base == "sampler" else self.base
         if self.is_vector:
             return f"{self.base}{self.shape[0]}"
         if self.is_matrix:
@@ -86,6 +88,8 @@ FLOAT = Type("float")
 INT = Type("int")
 BOOL = Type("bool")
 SAMPLER2D = Type("sampler")
+SAMPLERCUBE = Type("samplerCUBE")
+SAMPLER3D = Type("sampler3D")
 FLOAT2 = Type("float", (2,))
 FLOAT3 = Type("float", (3,))
 FLOAT4 = Type("float", (4,))
@@ -112,6 +116,10 @@ def parse_type_name(name: str) -> Type | None:
     """The type an HLSL spelling names (`float3`, `half4x4`, `bool`, `sampler2D`), or None."""
     if name in ("sampler", "sampler2D", "sampler2d"):
         return SAMPLER2D
+    if name == "samplerCUBE":
+        return SAMPLERCUBE
+    if name == "sampler3D":
+        return SAMPLER3D
     for spelling, base in (("float", "float"), ("half", "float"), ("double", "float"), ("int", "int"),
                            ("uint", "int"), ("bool", "bool"), ("dword", "int")):
         if not name.startswith(spelling):

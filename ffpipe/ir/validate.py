@@ -178,7 +178,10 @@ class _Checker:
             coord = self.expr(e.coord)
             if e.mode not in ir.SAMPLE_MODES:
                 raise self.fail(f"unknown sample mode '{e.mode}'")
-            want = vec(2) if e.mode == "plain" else vec(4)
+            cube = e.sampler.type.base == "samplerCUBE"
+            if e.sampler.type.base not in ("sampler", "samplerCUBE"):
+                raise self.fail(f"sample through '{e.sampler.name}', a {e.sampler.type}, which no back end reads")
+            want = vec(3 if cube else 2) if e.mode == "plain" else vec(4)
             if coord != want:
                 raise self.fail(f"sample ({e.mode}) coordinate must be {want}, got {coord}")
             return vec(4)

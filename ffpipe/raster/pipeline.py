@@ -22,10 +22,11 @@ from ..ir import nodes as ir
 from ..ir.rewrite import takes_derivatives
 from .assemble import Rasterized, rasterize_draw
 from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels
+from .cube import texture_sample_fn, texture_sampler
 from .interpolate import interpolate_at
 from .merge import Target, merge
 from .points import point_sizes, sprite_coords
-from .sampler import bound_sampler, make_sample_fn, sample_fn
+from .sampler import sample_fn
 
 F32 = np.float32
 T = TypeVar("T")
@@ -105,7 +106,7 @@ class InterpBackend:
         raster = self._timed("raster", rasterize_draw, geometry, pass_.render, pos, varyings, frame.size, flat,
                              sizes)
         quads = raster.quads
-        samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
+        samplers = {s.name: texture_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
         # Helper invocations (the uncovered pixels of a quad) only feed derivatives, read by the samplers'
         # levels of detail and by ddx/ddy: without those, shade covered pixels alone.
         helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
@@ -145,7 +146,7 @@ def _vertex_stage(frame: Frame, geometry: Geometry,
     for point lists (and FillMode POINT) each vertex's point size."""
     pass_ = draw.pass_
     assert pass_.vertex is not None and pass_.fragment is not None
-    samplers = {s.name: make_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
+    samplers = {s.name: texture_sample_fn(draw.samplers.get(s.name), quads=False) for s in pass_.vertex.samplers}
     res = evaluate(pass_.vertex, geometry.attributes, draw.uniforms, samplers, count=geometry.vertex_count)
     if "POSITION0" not in res.outputs:
         raise UsageError(f"vertex program of pass '{pass_.name}' writes no POSITION")

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..diagnostics import Diagnostics, EffectError, UsageError, suggest
+from ..diagnostics import Diagnostics, EffectError, Span, UsageError, suggest
 from ..ffp.states import ENUMS, MAX_SAMPLERS
 from ..frame import BoundSampler, TextureImage
 from ..ir.module import Effect, ParamRef, Pass, TextureDecl
@@ -72,6 +72,16 @@ def first_layer(image: TextureImage) -> TextureImage:
     if image.kind == "2d":
         return image
     return TextureImage([np.ascontiguousarray(level[0]) for level in image.levels])
+
+
+def as_cube(image: TextureImage, what: str, sampler: str, span: Span | None, diag: Diagnostics) -> TextureImage:
+    """The image a cube sampler reads: a cube map as it is; a 2D image (or a volume's first slice) on all six
+    faces, with a warning, since D3D9 would not bind it to a cube sampler."""
+    if image.kind == "cube":
+        return image
+    diag.warn(f"{what} is not a cube map; cube sampler '{sampler}' reads it on all six faces", span)
+    flat = first_layer(image)
+    return TextureImage([np.stack([level] * 6) for level in flat.levels], "cube")
 
 
 def placeholder_texels() -> np.ndarray:
@@ -309,11 +319,14 @@ def resolve_textures(effect: Effect, pass_: Pass, user_textures: Mapping[str, st
     `user_textures` maps texture names, sampler names or sampler indices ("0", see `sampler_indices`) to
     image files; a name wins over an index. `uniforms_for(program)` supplies the uniforms a texture shader
     reads (None: it reads none); a mip chain is built only for textures a sampler reads with a MipFilter other
-    than NONE. Samplers are 2D: a cube map or volume reads its first face or slice, with a warning.
+    than NONE. A cube sampler reads a cube map; a 2D sampler given a cube map or volume reads its first face
+    or slice, with a warning.
     """
     user = dict(user_textures or {})
     diag = diagnostics or Diagnostics()
     indices = sampler_indices(effect, pass_)
+    cube_samplers = {v.name for p in (pass_.vertex, pass_.fragment) if p is not None for v in p.samplers
+                     if v.type.base == "samplerCUBE"}
     bound: dict[str, BoundSampler] = {}
     for var_name, binding in pass_.samplers.items():
         mips = binding.state.mip_filter != TEXF_NONE
@@ -327,7 +340,9 @@ def resolve_textures(effect: Effect, pass_: Pass, user_textures: Mapping[str, st
         else:
             image = texture_image(effect, binding.texture, {}, mips, uniforms_for, diag)
             what = f"texture '{binding.texture}'"
-        if image.kind != "2d":
+        if var_name in cube_samplers:
+            image = as_cube(image, what, var_name, binding.span, diag)
+        elif image.kind != "2d":
             layer = "face +X" if image.kind == "cube" else "slice 0"
             diag.warn(f"{what} is a {'cube map' if image.kind == 'cube' else 'volume texture'}; ffpipe samples "
                       f"2D textures only, so sampler '{var_name}' reads its {layer}", binding.span)

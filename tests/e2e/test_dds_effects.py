@@ -1,5 +1,5 @@
 """The shipped asset effects: DDS textures (dds_wall.fx), a fallback after an invalid first technique
-(cube_fallback.fx), textures without images (unassigned.fx)."""
+(cube_fallback.fx, whose cube map technique now draws), textures without images (unassigned.fx)."""
 
 from __future__ import annotations
 
@@ -35,14 +35,16 @@ def test_dds_wall_centre_shows_the_decal_texel_as_decoded_by_hand():
     assert diag.warnings == []
 
 
-def test_cube_fallback_skips_the_cube_technique_and_draws_the_sphere_map():
+def test_cube_fallback_reflects_the_cube_map_and_keeps_its_fallback():
     effect = load(effects_dir() / "cube_fallback.fx")
     cube, sphere = effect.techniques
-    assert not cube.valid and sphere.valid
-    assert cube.error.render().splitlines()[0].endswith(
-        "cube_fallback.fx:41:12: error: 'texCUBE': cube textures are not supported (2D textures only)")
+    assert cube.valid and sphere.valid
     tech, _ = next(api.select(effect, None, None))
-    assert tech is sphere
+    assert tech is cube
+    # At the quad's centre the view ray runs along +z and meets the normal head on, so the reflection is -z:
+    # face -Z, yellow (224, 208, 32), times Tint (0.9, 0.92, 1): (201.6, 191.36, 32) -> (202, 191, 32).
+    image = api.render(effect, api.RenderOptions(mesh="quad", size=(16, 16)), "interp")
+    assert image[8, 8].tolist() == [202, 191, 32, 255]
 
 
 def test_unassigned_textures_read_the_placeholder_and_strict_refuses(tmp_path):
@@ -65,5 +67,6 @@ def test_asset_effects_verify(name):
     require_gl()
     effect = load(effects_dir() / name)
     results = api.verify(effect, api.RenderOptions(size=(128, 128)))
-    assert [r.comparison.verdict for r in results] == ["pass"], [r.comparison.reasons for r in results]
+    valid = [t for t in effect.techniques if t.valid]
+    assert [r.comparison.verdict for r in results] == ["pass"] * len(valid), [r.comparison.reasons for r in results]
     assert np.any(results[0].gpu[..., :3] > 0)

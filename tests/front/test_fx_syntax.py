@@ -400,7 +400,7 @@ def test_derivatives_are_taken_per_quad_row_and_column():
 
 
 @pytest.mark.parametrize(("call", "message"), [
-    ("texCUBE(S, p.xyz)", "'texCUBE': cube textures are not supported"),
+    ("texCUBEgrad(S, p.xyz, p.xyz, p.xyz)", "'texCUBEgrad': sampling with explicit gradients is not supported"),
     ("tex3D(S, p.xyz)", "'tex3D': volume textures are not supported"),
     ("tex2Dgrad(S, p.xy, p.xy, p.xy)", "'tex2Dgrad': sampling with explicit gradients is not supported"),
     ("isnan(p)", "'isnan': isnan is not supported"),
@@ -452,23 +452,33 @@ def test_static_globals_may_be_computed_and_written():
     assert "cannot assign to constant 'K'" in error(effect_with("static const float K = 2;", "    K = 3;"))
 
 
-def test_a_cube_map_technique_is_invalid_and_its_fallback_draws():
+def test_cube_reads_type_check_and_a_volume_technique_falls_back():
     text = (
         "textureCUBE Env < string ResourceName = \"sky.dds\"; >;\n"
         "samplerCUBE EnvSampler = sampler_state { Texture = <Env>; };\n"
-        "sampler1D Ramp;\n"
+        "sampler1D Ramp; sampler3D Vol; sampler Any;\n"
         "float4 reflect_ps(float3 r : TEXCOORD0) : COLOR { return texCUBE(EnvSampler, r); }\n"
         "float4 plain_ps(float3 r : TEXCOORD0) : COLOR { return tex1D(Ramp, r.x); }\n"
+        "float4 volume_ps(float3 r : TEXCOORD0) : COLOR { return tex3D(Vol, r); }\n"
         "technique Reflective { pass P { PixelShader = compile ps_2_0 reflect_ps(); } }\n"
+        "technique Volume { pass P { PixelShader = compile ps_2_0 volume_ps(); } }\n"
         "technique Fallback { pass P { PixelShader = compile ps_2_0 plain_ps(); } }\n")
     effect = parse(text)
-    reflective, fallback = effect.techniques
-    assert reflective.error is not None and fallback.error is None
-    message = reflective.error.render().splitlines()[0]
-    assert message.startswith("t.fx:4:58: error: 'texCUBE': cube textures are not supported")
-    # read through tex2D, the sampler itself is named where the shader reads it
+    reflective, volume, fallback = effect.techniques
+    assert reflective.error is None and fallback.error is None
+    (read,) = [s for s in reflective.passes[0].fragment.samplers]
+    assert (read.name, str(read.type)) == ("EnvSampler", "samplerCUBE")
+    assert volume.error.render().startswith("t.fx:6:57: error: 'tex3D': volume textures are not supported")
+    # a 2D read of a cube sampler, and a cube read of a 2D one, are errors at the sampler argument
     wrong = parse(text.replace("texCUBE(EnvSampler, r)", "tex2D(EnvSampler, r.xy)")).techniques[0].error
-    assert wrong.render().startswith("t.fx:4:64: error: 'EnvSampler' is a samplerCUBE: cube textures are not")
+    assert wrong.render().startswith("t.fx:4:64: error: 'tex2D' reads a sampler2D, but 'EnvSampler' is a samplerCUBE")
+    wrong = parse(text.replace("texCUBE(EnvSampler, r)", "texCUBE(Ramp, r)")).techniques[0].error
+    assert wrong.render().startswith("t.fx:4:66: error: 'texCUBE' reads a samplerCUBE, but 'Ramp' is a sampler2D")
+    # texCUBEproj/bias/lod take a float4; an untyped `sampler` read by texCUBE is a cube sampler
+    wrong = parse(text.replace("texCUBE(EnvSampler, r)", "texCUBElod(EnvSampler, r)")).techniques[0].error
+    assert "the coordinate of 'texCUBElod' must be float4, got float3" in wrong.render()
+    untyped = parse(text.replace("texCUBE(EnvSampler, r)", "texCUBEbias(Any, r.xyzz)")).techniques[0]
+    assert untyped.error is None and str(untyped.passes[0].fragment.samplers[0].type) == "samplerCUBE"
     assert [s.name for s in fallback.passes[0].fragment.samplers] == ["Ramp"]
 
 

@@ -43,7 +43,7 @@ def glsl_type(t: Type) -> str:
     if t.is_array:
         return f"{glsl_type(t.element)}{array_suffix(t)}"
     if t.is_sampler:
-        return "sampler2D"
+        return {"sampler": "sampler2D", "samplerCUBE": "samplerCube"}.get(t.base, t.base)
     if t.is_scalar:
         return t.base
     if t.is_vector:

@@ -281,7 +281,7 @@ class _StageEmitter:
         for s in self.p.samplers:
             name = self.names.bind(s, self.sampler_names[s.name])
             if id(s) in self.read:
-                samplers.append({"name": name, "source": s.name})
+                samplers.append({"type": conventions.glsl_type(s.type), "name": name, "source": s.name})
                 self.stage.samplers[name] = s.name
         return uniforms, samplers
 

@@ -284,6 +284,8 @@ class ExprPrinter:
     def _sample(self, e: Sample) -> str:  # type: ignore[override]
         s = self._ref(Ref(e.sampler))
         coord = self(e.coord)
+        if e.sampler.type.base == "samplerCUBE":
+            return self._sample_cube(s, coord, e.mode)
         if e.mode == "plain":
             return f"texture({s}, {strip_parens(coord)})"
         if e.mode == "proj":
@@ -293,3 +295,16 @@ class ExprPrinter:
         if e.mode in ("bias", "lod"):  # a vertex shader has no derivatives: its bias is a level
             return f"textureLod({s}, {coord}.xy, {coord}.w)"
         raise FfpipeError(f"unknown sample mode '{e.mode}'")
+
+    def _sample_cube(self, s: str, coord: str, mode: str) -> str:
+        """A cube map read: GL picks the face and its (s, t) by D3D9's rules, so the direction passes as is
+        (GLSL has no projective cube read: the direction is divided by w first)."""
+        if mode == "plain":
+            return f"texture({s}, {strip_parens(coord)})"
+        if mode == "proj":
+            return f"texture({s}, {coord}.xyz / {coord}.w)"
+        if mode == "bias" and self.stage == "fragment":
+            return f"texture({s}, {coord}.xyz, {coord}.w)"
+        if mode in ("bias", "lod"):
+            return f"textureLod({s}, {coord}.xyz, {coord}.w)"
+        raise FfpipeError(f"unknown sample mode '{mode}'")

@@ -6,12 +6,13 @@ from __future__ import annotations
 
 from ...diagnostics import EffectError, Span, suggest
 from ...ir.nodes import FRAGMENT, LOCAL, SAMPLER, Assign, Call, Const, Ref, Var
-from ...ir.types import BOOL
+from ...ir.types import BOOL, SAMPLERCUBE
 from . import ast
 from .ast_queries import always_returns, assigned_names, needs_return_flag
 from .context import InlineFrame, Scope
 from .conversions import binary, coerce
 from .intrinsics import (
+    CUBE_FUNCTIONS,
     REFUSED,
     SAMPLE_FUNCTIONS,
     TEX1D_FUNCTIONS,
@@ -35,9 +36,9 @@ class CallLowerer(StatementLowerer):
         site = CallSite(node.func, node.span, [a.span for a in node.args], self.diagnostics)
         if node.func in REFUSED:
             raise EffectError(f"'{node.func}': {REFUSED[node.func]}", node.span)
-        if node.func in SAMPLE_FUNCTIONS or node.func in TEX1D_FUNCTIONS:
+        if node.func in SAMPLE_FUNCTIONS or node.func in TEX1D_FUNCTIONS or node.func in CUBE_FUNCTIONS:
             site.arity(node.args, 2)
-            sampler = self.expr(node.args[0], scope, ctx)
+            sampler = self._sampler_arg(node, scope, ctx)
             if not (isinstance(sampler, Ref) and sampler.var.kind == SAMPLER):
                 raise EffectError(f"the first argument of '{node.func}' must be a sampler", node.args[0].span)
             coord = self.value(node.args[1], scope, ctx)
@@ -58,6 +59,14 @@ class CallLowerer(StatementLowerer):
             choices = [*known_functions(), *self.env.functions]
             raise EffectError(f"unknown function '{node.func}'" + suggest(node.func, choices), node.span)
         return result
+
+    def _sampler_arg(self, node: ast.CallExpr, scope: Scope, ctx: InlineFrame | None) -> Value | None:
+        """The sampler a texture read names; an untyped global `sampler` read by texCUBE is a cube sampler."""
+        arg = node.args[0]
+        if (node.func in CUBE_FUNCTIONS and isinstance(arg, ast.Name) and arg.name in self.env.untyped_samplers
+                and scope.lookup(arg.name) is None):
+            return Ref(self._builder(arg.span).sampler(arg.name, arg.span, SAMPLERCUBE))
+        return self.expr(arg, scope, ctx)
 
     def _out_intrinsic(self, node: ast.CallExpr, site: CallSite, scope: Scope, ctx: InlineFrame | None) -> Value | None:
         """sincos(x, out s, out c), and modf(x, out ip), which returns x - ip with ip = trunc(x) (both parts

@@ -26,9 +26,10 @@ class GlobalEnv:
     # them (type, initializer); and the `static const` ones, which cannot be assigned.
     static_exprs: dict[str, tuple[Type, ast.Expr]] = field(default_factory=dict)
     static_consts: set[str] = field(default_factory=set)
-    # Samplers of a kind ffpipe does not sample (samplerCUBE, sampler3D): declared, refused where a shader
-    # reads one, so that a technique using them is invalid and a fallback technique still draws.
-    sampler_kinds: dict[str, str] = field(default_factory=dict)
+    # The type of each sampler that is not 2D (samplerCUBE, sampler3D).
+    sampler_types: dict[str, Type] = field(default_factory=dict)
+    # Samplers declared `sampler` (no dimension): a texCUBE call reads one as a cube sampler, others as 2D.
+    untyped_samplers: set[str] = field(default_factory=set)
     samplers: set[str] = field(default_factory=set)
     textures: set[str] = field(default_factory=set)
     others: set[str] = field(default_factory=set)  # declared names that are not values (string parameters)
@@ -45,8 +46,8 @@ class GlobalEnv:
             return Type("float", (4, 4))
         if name == "vector":
             return Type("float", (4,))
-        if name in ("sampler1D", "samplerCUBE", "sampler3D"):
-            return SAMPLER2D  # a 1D texture is a one-row 2D one; cube and volume samplers are refused at use
+        if name == "sampler1D":
+            return SAMPLER2D  # a 1D texture is a one-row 2D one
         t = parse_type_name(name)
         if t is None:
             if name.lower().startswith("texture"):
@@ -161,9 +162,9 @@ class ProgramBuilder:
             self.program.uniforms.append(v)
         return self.uniforms[param.name]
 
-    def sampler(self, name: str, span: Span | None) -> Var:
+    def sampler(self, name: str, span: Span | None, t: Type = SAMPLER2D) -> Var:
         if name not in self.samplers:
-            v = Var(name, SAMPLER2D, SAMPLER, None, span)
+            v = Var(name, t, SAMPLER, None, span)
             self.samplers[name] = v
             self.program.samplers.append(v)
         return self.samplers[name]

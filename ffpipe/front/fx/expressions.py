@@ -8,7 +8,7 @@ from abc import ABC, abstractmethod
 from ...diagnostics import EffectError, Span, suggest
 from ...ir import nodes as ir
 from ...ir.nodes import Const, Expr, Ref, Select, Var
-from ...ir.types import BOOL, FLOAT, INT, Type, array, vec
+from ...ir.types import BOOL, FLOAT, INT, SAMPLER2D, Type, array, vec
 from . import ast
 from .context import InlineFrame, LowererBase, Scope
 from .conversions import arithmetic_base, binary, cast, check_numeric, coerce, convert, match_shapes, unary, with_base
@@ -189,11 +189,10 @@ class ExpressionLowerer(LowererBase, ABC):
         if node.name in env.samplers:
             if self.b is None:
                 raise EffectError(f"'{node.name}' is a sampler, not a constant", node.span)
-            if node.name in env.sampler_kinds:
-                what = "cube" if env.sampler_kinds[node.name] == "samplerCUBE" else "volume"
-                raise EffectError(f"'{node.name}' is a {env.sampler_kinds[node.name]}: {what} textures are not "
-                                  "supported (2D textures only)", node.span)
-            return Ref(self.b.sampler(node.name, node.span))
+            t = env.sampler_types.get(node.name, SAMPLER2D)
+            if t.base == "sampler3D":
+                raise EffectError(f"'{node.name}' is a sampler3D: volume textures are not supported", node.span)
+            return Ref(self.b.sampler(node.name, node.span, t))
         if node.name in env.textures:
             raise EffectError(f"'{node.name}' is a texture; read it through a sampler with tex2D", node.span)
         if node.name in env.functions:

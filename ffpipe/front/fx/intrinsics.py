@@ -27,6 +27,7 @@ from ...ir.types import BOOL, FLOAT, Type, mat, vec
 from .conversions import binary, check_numeric, convert, match_shapes, unary, with_base
 
 SAMPLE_FUNCTIONS = {"tex2D": "plain", "tex2Dproj": "proj", "tex2Dbias": "bias", "tex2Dlod": "lod"}
+CUBE_FUNCTIONS = {"texCUBE": "plain", "texCUBEproj": "proj", "texCUBEbias": "bias", "texCUBElod": "lod"}
 
 
 class CallSite:
@@ -178,7 +179,7 @@ CHECKERS: dict[str, Callable[[CallSite, list[Expr]], Expr]] = {
 
 
 def known_functions() -> list[str]:
-    return [*CHECKERS, *SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS]
+    return [*CHECKERS, *SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS, *CUBE_FUNCTIONS]
 
 
 def lower_intrinsic(site: CallSite, args: list[Expr]) -> Expr | None:
@@ -188,11 +189,17 @@ def lower_intrinsic(site: CallSite, args: list[Expr]) -> Expr | None:
 
 
 def lower_sample(site: CallSite, sampler: Var, coord: Expr) -> Sample:
-    """tex2D & co.: plain takes float2 (a longer vector is truncated, as HLSL does), the others float4."""
-    mode = SAMPLE_FUNCTIONS[site.name]
+    """tex2D & co.: plain takes float2 (a longer vector is truncated, as HLSL does), the others float4;
+    texCUBE & co. likewise with a float3 direction for plain."""
+    cube = site.name in CUBE_FUNCTIONS
+    want = "samplerCUBE" if cube else "sampler"
+    if sampler.type.base != want:
+        raise EffectError(f"'{site.name}' reads a {Type(want)}, but '{sampler.name}' is a {sampler.type}",
+                          site.arg_spans[0])
+    mode = (CUBE_FUNCTIONS if cube else SAMPLE_FUNCTIONS)[site.name]
     check_numeric(coord, site.arg_spans[1], f"the coordinate of '{site.name}'")
     coord = with_base(coord, "float")
-    need = 2 if mode == "plain" else 4
+    need = (3 if cube else 2) if mode == "plain" else 4
     if not coord.type.is_vector or coord.type.size < need:
         raise EffectError(
             f"the coordinate of '{site.name}' must be float{need}, got {coord.type}", site.arg_spans[1]
@@ -337,6 +344,9 @@ def lower_tex1d(site: CallSite, sampler: Var, coord: Expr) -> Sample:
     """tex1D & co. read row v = 0.5 of the texture (a 1D texture is one row): (u) -> (u, 0.5), and
     (u, _, _, w) -> (u, 0.5 w, 0, w) so that a projected read divides to v = 0.5 too."""
     mode = SAMPLE_FUNCTIONS[site.name.replace("1D", "2D")]
+    if sampler.type.base != "sampler":
+        raise EffectError(f"'{site.name}' reads a sampler2D, but '{sampler.name}' is a {sampler.type}",
+                          site.arg_spans[0])
     check_numeric(coord, site.arg_spans[1], f"the coordinate of '{site.name}'")
     coord = with_base(coord, "float")
     half = Const(FLOAT, (0.5,))
@@ -358,8 +368,7 @@ CHECKERS.update({
 TEX1D_FUNCTIONS = ("tex1D", "tex1Dproj", "tex1Dbias", "tex1Dlod")
 # HLSL functions ffpipe does not lower, each named with the reason at its call.
 REFUSED = {
-    **{f: "cube textures are not supported (2D textures only)" for f in
-       ("texCUBE", "texCUBEproj", "texCUBEbias", "texCUBElod", "texCUBEgrad")},
+    "texCUBEgrad": "sampling with explicit gradients is not supported (use texCUBE or texCUBElod)",
     **{f: "volume textures are not supported (2D textures only)" for f in
        ("tex3D", "tex3Dproj", "tex3Dbias", "tex3Dlod", "tex3Dgrad")},
     "tex2Dgrad": "sampling with explicit gradients is not supported (use tex2D or tex2Dlod)",

@@ -144,8 +144,10 @@ class EffectLowerer:
         if t.is_sampler:
             if item.array_size is not None:
                 raise EffectError("arrays of samplers are not supported", item.array_size.span)
-            if type_name in ("samplerCUBE", "sampler3D"):
-                self.env.sampler_kinds[item.name] = type_name
+            if t.base != "sampler":
+                self.env.sampler_types[item.name] = t
+            elif type_name == "sampler":
+                self.env.untyped_samplers.add(item.name)
             self._sampler(item)
             return None
         t = self.consts.sized(t, item.array_size, item.span)

@@ -1,0 +1,51 @@
+#version 300 es
+precision highp float;
+precision highp int;
+// ffpipe 0.1.0: vertex program 'CubeVS' of pass 'P0'
+// from cube_fallback.fx:48
+
+// Mesh attributes by semantic
+in vec4 a_POSITION0;  // POSITION0
+in vec3 a_NORMAL0;  // NORMAL0
+
+// Vertex outputs, linked to fragment inputs by semantic
+out vec3 v_TEXCOORD0;  // TEXCOORD0
+
+// Uniforms (effect parameters and ffp_ constants)
+uniform mat4 u_WorldViewProj;  // WorldViewProj
+uniform mat4 u_World;  // World
+uniform vec3 u_EyePos;  // EyePos
+
+// D3D9 pixel centres: clip-space offset per unit w (ffpipe.frame.half_pixel_offset)
+uniform vec2 u_half_pixel;
+
+void main()
+{
+    vec4 o_POSITION0 = vec4(0.0);  // D3D clip space
+    vec4 l_o_Position = vec4(0.0);
+    vec3 l_o_Reflect = vec3(0.0);
+    vec3 l_P = vec3(0.0);
+    vec3 l_N = vec3(0.0);
+    v_TEXCOORD0 = vec3(0.0);
+
+#line 31
+    l_o_Position = vec4(0.0);
+    l_o_Reflect = vec3(0.0);
+#line 32
+    l_o_Position = u_WorldViewProj * a_POSITION0;
+#line 33
+    l_P = (u_World * a_POSITION0).xyz;
+#line 34
+    l_N = normalize(mat3(u_World) * a_NORMAL0);
+#line 35
+    l_o_Reflect = reflect(normalize(l_P - u_EyePos), l_N);
+#line 36
+    o_POSITION0 = l_o_Position;
+    v_TEXCOORD0 = l_o_Reflect;
+    // ffp vertex epilogue
+
+    // D3D clip space (z in [0, w]) to GL (z in [-w, w]), then D3D9 pixel centres
+    gl_Position = o_POSITION0;
+    gl_Position.z = 2.0 * gl_Position.z - gl_Position.w;
+    gl_Position.xy += u_half_pixel * gl_Position.w;
+}
