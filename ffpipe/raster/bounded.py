@@ -28,11 +28,11 @@ from ..ir.module import RenderState
 from ..ir.rewrite import takes_derivatives
 from .assemble import rasterize_draw
 from .coverage import Quads
+from .cube import texture_sampler
+from .cube_bounds import bounded_texture_fn
 from .merge import DEPTH_TESTS, Target, _pick, _sorted_rounds, blend, to_bytes, unit
 from .pipeline import FRAGMENT_CHUNK_QUADS, _fragment_inputs, _rgba, _varying_table, _width
 from .points import point_sizes
-from .sampler import bound_sampler
-from .sampler_bounds import bounded_sample_fn
 
 F32 = np.float32
 INTERP_REL = 2.0 ** -17
@@ -91,7 +91,7 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
     if pass_.vertex is None or pass_.fragment is None:
         raise UsageError(f"pass '{pass_.name}' has no vertex or fragment program")
     vprog, fprog = compile_bounded(pass_.vertex, labels), compile_bounded(pass_.fragment, labels)
-    vsamplers = {s.name: bounded_sample_fn(bound_sampler(draw.samplers.get(s.name)), False)
+    vsamplers = {s.name: bounded_texture_fn(texture_sampler(draw.samplers.get(s.name)), False)
                  for s in pass_.vertex.samplers}
     res = evaluate_bounded(vprog, geometry.attributes, draw.uniforms, vsamplers, count=geometry.vertex_count)
     if "POSITION0" not in res.outputs:
@@ -117,9 +117,9 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
         sizes = point_sizes(None if psize is None else psize.v, pass_.render, geometry.vertex_count)
     raster = rasterize_draw(geometry, pass_.render, pos, wide, frame.size, np.concatenate([flat, flat]), sizes)
     quads = raster.quads
-    samplers = {s.name: bound_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
+    samplers = {s.name: texture_sampler(draw.samplers.get(s.name)) for s in pass_.fragment.samplers}
     helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
-    fsamplers = {name: bounded_sample_fn(s, helpers) for name, s in samplers.items()}
+    fsamplers = {name: bounded_texture_fn(s, helpers) for name, s in samplers.items()}
     reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
     sprite_inputs = [v.semantic for v in pass_.fragment.inputs
                      if raster.sprites is not None and v.semantic and v.semantic.startswith("TEXCOORD")]

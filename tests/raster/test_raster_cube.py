@@ -82,3 +82,17 @@ def test_each_face_reads_its_texel_on_both_back_ends(backend, tmp_path):
         image = api.render(effect, options, backend)
         row, col = cells[face]
         assert image[4, 4].tolist() == [40 * face, 16 * row, 16 * col, 255], (direction, face)
+
+
+def test_bounds_mark_a_direction_that_may_change_face():
+    from ffpipe.raster.cube_bounds import sample_cube_bounded
+
+    cube = CubeSampler(TextureImage([_patterned_cube()], "cube"), SamplerState())
+    coord = np.array([[1, 0.995, 0], [1, 0.2, -0.3]], dtype=np.float32)
+    value, bound, _own, ambiguous = sample_cube_bounded(cube, coord, np.full((2, 3), 0.01, np.float32), "plain",
+                                                        False)
+    # (1, 0.995, 0) +- 0.01: |y| may reach 1.005 > |x| down to 0.99, so face +Y may be read instead of +X.
+    # (1, 0.2, -0.3): u = 0.65 moves by at most (0.01 + 0.3 * 0.01) / (2 * 0.99) = 0.0066, i.e. 4 * 0.0066 =
+    # 0.026 texels from 2.6: the same POINT texel, no bound.
+    assert ambiguous.tolist() == [True, False] and bound.tolist() == [1.0, 0.0]
+    assert np.rint(value[1] * 255).tolist() == [0, 16, 32, 255]
