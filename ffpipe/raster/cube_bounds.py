@@ -1,7 +1,8 @@
 """Error bounds of cube map reads for the bounded interpreter: the direction's bound carried to the face
 (u, v), then each face's read bounded as a 2D one (sampler_bounds). Where the bound lets the major axis or its
 sign change (a direction near a cube edge or corner), the other back end may read another face: the sample
-is ambiguous with a bound of the whole range."""
+is ambiguous with a bound of the whole range. The level of detail of a quad whose pixels read different faces
+may be any level."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from .sampler_bounds import bounded_sample_fn, lod_bound, sample_bounded
 
 F32 = np.float32
 ULP = 2.0 ** -23
+SPANNING_LAMBDA = 32.0  # more levels than any texture has
 
 
 def _face_bounds(direction: np.ndarray, err: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -59,8 +61,13 @@ def sample_cube_bounded(cube: CubeSampler, coord: np.ndarray, coord_err: np.ndar
     if mode == "lod":
         lam, e_lam = coord[:, 3], err[:, 3]
     else:
-        lam = cube.faces[0].lod(uv, quads)
+        lam = cube.lod(direction, face, quads)
         e_lam = lod_bound(cube.faces[0], uv, e_uv, quads) if cube.needs_derivatives else zero
+        if quads and n % 4 == 0 and cube.needs_derivatives:
+            # A quad whose pixels read different faces has no one face to differentiate on: GPUs take the
+            # level of detail their own way there, so any level is admissible.
+            q = face.reshape(-1, 4)
+            e_lam = np.where(np.repeat((q != q[:, :1]).any(axis=1), 4), F32(SPANNING_LAMBDA), e_lam)
         if mode == "bias":
             lam, e_lam = lam + coord[:, 3], e_lam + err[:, 3]
     face_coord = np.concatenate([uv, zero[:, None], lam.reshape(n, 1).astype(F32)], axis=1)

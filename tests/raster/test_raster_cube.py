@@ -96,3 +96,15 @@ def test_bounds_mark_a_direction_that_may_change_face():
     # 0.026 texels from 2.6: the same POINT texel, no bound.
     assert ambiguous.tolist() == [True, False] and bound.tolist() == [1.0, 0.0]
     assert np.rint(value[1] * 255).tolist() == [0, 16, 32, 255]
+
+
+def test_level_of_detail_follows_the_face_coordinates_by_the_quotient_rule():
+    levels = [np.zeros((6, 32 >> k, 32 >> k, 4), np.uint8) for k in range(6)]
+    cube = CubeSampler(TextureImage(levels, "cube"), SamplerState(min_filter=2, mag_filter=2, mip_filter=2))
+    quad = np.array([[1, 0, 0], [1, 0, -0.125], [1, 0.0625, 0], [1, 0.0625, -0.125]], np.float32)
+    face, _uv = cube_face(quad)
+    # All on +X with |ma| = 1 and d|ma| = 0: du = dsc / 2 = -dz / 2 = 0.0625 of the face, 2 of its 32 texels
+    # across x; dv = dtc / 2 = -dy / 2 = -0.03125, 1 texel down y: lambda = log2(max(2, 1)) = 1.
+    assert cube.lod(quad, face, quads=True).tolist() == [1.0] * 4
+    # |ma| = 2 doubles the direction's length: the same steps are half as long on the face, lambda = 0.
+    assert cube.lod(quad * np.float32([2, 1, 1]), face, quads=True).tolist() == [0.0] * 4
