@@ -2,7 +2,8 @@
 // w * (P * WorldTransform[0]) + (1 - w) * (P * WorldTransform[1]) with w its BLENDWEIGHT, and its normal
 // blends the same way. WorldTransform[1] turns the model by 40 degrees about y and lifts it a little.
 // The built-in meshes carry no BLENDWEIGHT, so there w reads 0 and every vertex takes WorldTransform[1];
-// a mesh or scene with weights bends between the two.
+// a mesh or scene with weights bends between the two: effects/blend_lit.scene.yaml draws a ribbon whose
+// weight runs from 1 to 0 along it (`ffpipe render --scene effects/blend_lit.scene.yaml`).
 
 technique BlendLit
 {

@@ -1,6 +1,6 @@
 #version 330 core
 // ffpipe 0.1.0: vertex program 'ffp_vertex' of pass 'P0'
-// from blend_lit.fx:9
+// from blend_lit.fx:10
 
 // Mesh attributes by semantic
 in vec4 a_BLENDWEIGHT0;  // BLENDWEIGHT0
@@ -43,14 +43,14 @@ void main()
     l_light_ambient = vec4(0.0);
     l_light_diffuse = vec4(0.0);
     // fixed-function vertex stage: POSITION0 * World * View * Projection
-#line 14
+#line 15
     // vertex blending over 2 world matrices
     l_blend_last_weight = 1.0 - a_BLENDWEIGHT0.x;
     l_eye_pos = ((u_ffp_worldview0 * vec4(a_POSITION0.xyz, 1.0)).xyz * a_BLENDWEIGHT0.x) + ((u_ffp_worldview1 * vec4(a_POSITION0.xyz, 1.0)).xyz * l_blend_last_weight);
     o_POSITION0 = u_ffp_projection * vec4(l_eye_pos, 1.0);
     // Lighting: lights 0 DIRECTIONAL; SpecularEnable off
     l_eye_normal = (((u_ffp_normalmatrix0 * a_NORMAL0) * a_BLENDWEIGHT0.x) + ((u_ffp_normalmatrix1 * a_NORMAL0) * l_blend_last_weight)) * inversesqrt(max(dot(((u_ffp_normalmatrix0 * a_NORMAL0) * a_BLENDWEIGHT0.x) + ((u_ffp_normalmatrix1 * a_NORMAL0) * l_blend_last_weight), ((u_ffp_normalmatrix0 * a_NORMAL0) * a_BLENDWEIGHT0.x) + ((u_ffp_normalmatrix1 * a_NORMAL0) * l_blend_last_weight)), 1.0e-30));
-#line 20
+#line 21
     // light 0: DIRECTIONAL
     l_light0_l = -u_ffp_light0_direction;
     l_light0_ndotl = dot(l_eye_normal, l_light0_l);
