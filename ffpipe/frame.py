@@ -46,7 +46,8 @@ class TextureImage:
 
     `kind` "cube" and "volume" hold a cube map's six faces or a volume's slices: each level is (6, H, W, 4),
     faces in D3D9 order +X, -X, +Y, -Y, +Z, -Z, or (D, H, W, 4), slice 0 nearest w = 0. Cube samplers read
-    "cube" images; the scene gives 2D samplers a "2d" image (the first face or slice).
+    "cube" images, volume samplers "volume" ones; the scene gives 2D samplers a "2d" image (the first face
+    or slice).
     """
 
     levels: list[np.ndarray]

@@ -130,8 +130,19 @@ def env_sphere() -> bytes:
     return K.dds(32, 32, K.texels32(*(int(w) for w in words)), fmt=K.X8R8G8B8)
 
 
+def marble_volume() -> bytes:
+    """8x8x4 A8R8G8B8 volume (4 slices, one level) for solid texturing: warm veins whose phase turns with the
+    depth slice, so that a read shows both its (u, v) and its w."""
+    z, y, x = np.indices((4, 8, 8))
+    vein = 0.5 + 0.5 * np.sin((x + 0.5 * y) * np.pi / 4 + z * np.pi / 2)
+    rgb = np.stack([90 + 150 * vein, 70 + 110 * vein, 60 + 50 * vein + 30 * z], -1)
+    rgb = np.clip(np.rint(rgb), 0, 255).astype(np.uint32)
+    words = (0xFF << 24 | rgb[..., 0] << 16 | rgb[..., 1] << 8 | rgb[..., 2]).reshape(-1)
+    return K.dds(8, 8, K.texels32(*(int(w) for w in words)), fmt=K.A8R8G8B8, caps2=K.VOLUME, depth=4)
+
+
 FILES = {"brick_dxt1.dds": brick_dxt1, "lightmap_l8.dds": lightmap_l8, "decal_dxt5.dds": decal_dxt5,
-         "env_cube.dds": env_cube, "env_sphere.dds": env_sphere}
+         "env_cube.dds": env_cube, "env_sphere.dds": env_sphere, "marble_volume.dds": marble_volume}
 
 
 if __name__ == "__main__":

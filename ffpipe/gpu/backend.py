@@ -39,6 +39,7 @@ class _Runtime:
         self.samplers = SamplerCache(self.ctx, self.gl)
         self.unbound = textures.unbound_texture(self.ctx, self.gl)
         self.unbound_cube = textures.unbound_cube(self.ctx, self.gl)
+        self.unbound_volume = textures.unbound_volume(self.ctx, self.gl)
         # moderngl turns seamless cube filtering on; D3D9 filters each face on its own, as the interpreter does.
         self.gl.glDisable(gl_enums.TEXTURE_CUBE_MAP_SEAMLESS)
         self._framebuffers: dict[tuple[int, int], Any] = {}
@@ -156,8 +157,8 @@ class GpuBackend:
                 continue
             member.value = unit
             if bound.image is None:
-                cube = any(s.name == var_name and s.type.base == "samplerCUBE" for s in glsl_samplers(draw.pass_))
-                (rt.unbound_cube if cube else rt.unbound).use(unit)
+                kind = next((s.type.base for s in glsl_samplers(draw.pass_) if s.name == var_name), "sampler")
+                {"samplerCUBE": rt.unbound_cube, "sampler3D": rt.unbound_volume}.get(kind, rt.unbound).use(unit)
                 rt.samplers.get(_UNBOUND_STATE).use(unit)
                 continue
             uploaded[id(bound.image)].use(unit)

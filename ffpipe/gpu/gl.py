@@ -1,5 +1,6 @@
 """The few raw GL entry points moderngl does not wrap (mirror address modes, LOD state, blend colour, the
-point-sprite coordinate origin, the point polygon mode, cube map mip levels, seamless cube filtering), loaded
+point-sprite coordinate origin, the point polygon mode, cube map and volume mip levels, seamless cube
+filtering), loaded
 through eglGetProcAddress so they dispatch to the current EGL context."""
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ from functools import cached_property
 from ..diagnostics import EnvironmentUnavailable
 
 # Enums used with these entry points (values from the GL registry).
-TEXTURE_2D = 0x0DE1
+TEXTURE_2D, TEXTURE_3D = 0x0DE1, 0x806F
 TEXTURE_CUBE_MAP, TEXTURE_CUBE_MAP_POSITIVE_X = 0x8513, 0x8515  # the six face targets follow +X in D3D9 order
 RGBA, UNSIGNED_BYTE = 0x1908, 0x1401
 TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
@@ -31,6 +32,7 @@ _SIGNATURES = {
     "glSamplerParameterfv": (None, _u, _u, ctypes.POINTER(_f)),
     "glTexParameteri": (None, _u, _u, _i),
     "glTexSubImage2D": (None, _u, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p),
+    "glTexSubImage3D": (None, _u, _i, _i, _i, _i, _i, _i, _i, _u, _u, ctypes.c_void_p),
     "glBlendColor": (None, _f, _f, _f, _f),
     "glPointParameteri": (None, _u, _i),
     "glPolygonMode": (None, _u, _u),

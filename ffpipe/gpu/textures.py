@@ -24,6 +24,8 @@ def upload(ctx: Any, gl: GL, image: TextureImage) -> Any:
     """A moderngl texture holding every level of `image` (levels 1.. only when present)."""
     if image.kind == "cube":
         return upload_cube(ctx, gl, image)
+    if image.kind == "volume":
+        return upload_volume(ctx, gl, image)
     levels = [_check_level(level, i) for i, level in enumerate(image.levels)]
     base = levels[0]
     texture = ctx.texture((base.shape[1], base.shape[0]), 4, base.tobytes(), alignment=1)
@@ -62,6 +64,28 @@ def upload_cube(ctx: Any, gl: GL, image: TextureImage) -> Any:
     return texture
 
 
+def upload_volume(ctx: Any, gl: GL, image: TextureImage) -> Any:
+    """A GL 3D texture of a "volume" image: each (D, H, W, 4) level with slice 0 first, so D3D9 (u, v, w) are
+    GL (s, t, r); every stored level is uploaded (each halves all three sizes)."""
+    levels = [np.ascontiguousarray(level) for level in image.levels]
+    for i, level in enumerate(levels):
+        if level.ndim != 4:
+            raise FfpipeError(f"volume level {i} must be (D, H, W, 4) uint8, not {level.shape}")
+        for layer in level:
+            _check_level(layer, i)
+    d, h, w = levels[0].shape[:3]
+    texture = ctx.texture3d((w, h, d), 4, levels[0].tobytes(), alignment=1)
+    texture.use(0)
+    if len(levels) > 1:
+        texture.build_mipmaps(0, len(levels) - 1)  # allocates the levels; their contents are replaced here
+        for i, level in enumerate(levels[1:], start=1):
+            gl.glTexSubImage3D(glenum.TEXTURE_3D, i, 0, 0, 0, level.shape[2], level.shape[1], level.shape[0],
+                               glenum.RGBA, glenum.UNSIGNED_BYTE, level.ctypes.data)
+    gl.glTexParameteri(glenum.TEXTURE_3D, glenum.TEXTURE_BASE_LEVEL, 0)
+    gl.glTexParameteri(glenum.TEXTURE_3D, glenum.TEXTURE_MAX_LEVEL, len(levels) - 1)
+    return texture
+
+
 def unbound_texture(ctx: Any, gl: GL) -> Any:
     texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 4)
     return upload(ctx, gl, TextureImage([texel]))
@@ -70,3 +94,8 @@ def unbound_texture(ctx: Any, gl: GL) -> Any:
 def unbound_cube(ctx: Any, gl: GL) -> Any:
     texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 1, 4)
     return upload_cube(ctx, gl, TextureImage([np.repeat(texel, 6, axis=0)], "cube"))
+
+
+def unbound_volume(ctx: Any, gl: GL) -> Any:
+    texel = np.array(UNBOUND_TEXEL, dtype=np.uint8).reshape(1, 1, 1, 4)
+    return upload_volume(ctx, gl, TextureImage([texel], "volume"))

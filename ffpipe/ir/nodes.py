@@ -205,6 +205,7 @@ class Sample(Expr):
     'lod': float4 with the LOD bias / explicit level in w. (u, v) = (0, 0) is the top-left of the stored image.
     Through a samplerCUBE, coord is a float3 direction for 'plain' and (x, y, z, w) for the others: 'proj'
     reads direction xyz / w, 'bias' / 'lod' the direction xyz with the bias / level in w.
+    Through a sampler3D likewise with (u, v, w) for xyz; w = 0 is the first depth slice.
     """
 
     sampler: Var

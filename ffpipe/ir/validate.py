@@ -178,10 +178,9 @@ class _Checker:
             coord = self.expr(e.coord)
             if e.mode not in ir.SAMPLE_MODES:
                 raise self.fail(f"unknown sample mode '{e.mode}'")
-            cube = e.sampler.type.base == "samplerCUBE"
-            if e.sampler.type.base not in ("sampler", "samplerCUBE"):
+            if e.sampler.type.base not in ("sampler", "samplerCUBE", "sampler3D"):
                 raise self.fail(f"sample through '{e.sampler.name}', a {e.sampler.type}, which no back end reads")
-            want = vec(3 if cube else 2) if e.mode == "plain" else vec(4)
+            want = vec(2 if e.sampler.type.base == "sampler" else 3) if e.mode == "plain" else vec(4)
             if coord != want:
                 raise self.fail(f"sample ({e.mode}) coordinate must be {want}, got {coord}")
             return vec(4)

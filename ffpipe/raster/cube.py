@@ -25,6 +25,7 @@ from ..ffp.states import ENUMS
 from ..frame import BoundSampler, TextureImage
 from ..ir.module import SamplerState
 from .sampler import UNBOUND, Sampler, bound_sampler, fast_log2
+from .volume import VolumeSampler
 
 F32 = np.float32
 CLAMP = ENUMS["TADDRESS"]["CLAMP"]
@@ -126,9 +127,12 @@ class CubeSampler:
 
 
 def texture_sampler(bound: BoundSampler | None) -> Sampler | CubeSampler:
-    """The sampler of a binding: a CubeSampler for a cube map, else the 2D Sampler."""
+    """The sampler of a binding: a CubeSampler for a cube map, a VolumeSampler for a volume, else the 2D
+    Sampler."""
     if bound is not None and bound.image is not None and bound.image.kind == "cube":
         return CubeSampler(bound.image, bound.state)
+    if bound is not None and bound.image is not None and bound.image.kind == "volume":
+        return VolumeSampler(bound.image, bound.state)
     return bound_sampler(bound)
 
 

@@ -11,6 +11,8 @@ import numpy as np
 from .cube import CubeSampler, cube_face
 from .sampler import Sampler
 from .sampler_bounds import bounded_sample_fn, lod_bound, sample_bounded
+from .volume import VolumeSampler
+from .volume_bounds import bounded_volume_fn
 
 F32 = np.float32
 ULP = 2.0 ** -23
@@ -83,7 +85,9 @@ def sample_cube_bounded(cube: CubeSampler, coord: np.ndarray, coord_err: np.ndar
 
 
 def bounded_texture_fn(sampler: Sampler | CubeSampler, quads: bool):
-    """The bounded evaluator's sample function for a 2D or cube sampler."""
+    """The bounded evaluator's sample function for a 2D, cube or volume sampler."""
     if isinstance(sampler, CubeSampler):
         return lambda coord, err, mode: sample_cube_bounded(sampler, coord, err, mode, quads)
+    if isinstance(sampler, VolumeSampler):
+        return bounded_volume_fn(sampler, quads)
     return bounded_sample_fn(sampler, quads)

@@ -107,6 +107,8 @@ class _Level:
 class Sampler:
     """Samples one bound texture with one SamplerState (see `make_sample_fn` for the SampleFn form)."""
 
+    DIMS = 2  # coordinates per texel address: (u, v)
+
     def __init__(self, image: TextureImage | None, state: SamplerState):
         self.state = state
         self.levels = [_Level(lv) for lv in image.levels] if image is not None else []
@@ -167,6 +169,11 @@ class Sampler:
 
     # ------------------------------------------------------------------ level of detail
 
+    def extent(self, level: int) -> np.ndarray:
+        """The texel counts of `level` along each coordinate: (W, H)."""
+        lv = self.levels[level]
+        return np.array([lv.width, lv.height], dtype=np.float64)
+
     def lod(self, uv: np.ndarray, quads: bool) -> np.ndarray:
         """lambda ~ log2(max(|dUV/dx * size|, |dUV/dy * size|)) per quad, or 0 without quads.
 
@@ -178,8 +185,8 @@ class Sampler:
         n = uv.shape[0]
         if not quads or n % 4 or not self.levels:
             return np.zeros(n, dtype=F32)
-        size = np.array([self.levels[0].width, self.levels[0].height], dtype=F32)
-        q = uv.reshape(-1, 4, 2)
+        size = self.extent(0).astype(F32)
+        q = uv.reshape(-1, 4, self.DIMS)
         dx = (q[:, 1] - q[:, 0]) * size
         dy = (q[:, 2] - q[:, 0]) * size
         rho2 = np.maximum((dx * dx).sum(axis=1), (dy * dy).sum(axis=1)).astype(F32)
@@ -192,7 +199,7 @@ class Sampler:
         if not self.levels:
             return np.broadcast_to(UNBOUND, (n, 4)).copy()
         with np.errstate(divide="ignore", invalid="ignore"):
-            uv = coord[:, :2] / coord[:, 3:4] if mode == "proj" else coord[:, :2]
+            uv = coord[:, :self.DIMS] / coord[:, 3:4] if mode == "proj" else coord[:, :self.DIMS]
         uv = uv.astype(F32)
         st = self.state
         if not self.needs_derivatives:  # one filter on one level whatever lambda is

@@ -17,6 +17,9 @@ the bound says how far the other back end's texel may be from it:
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Callable
+
 import numpy as np
 
 from .sampler import TEXF, Sampler, _floor_index, fast_log2
@@ -34,22 +37,41 @@ MIP_LERP_LSB = 0.5 / 255.0
 DECISION_LAMBDA = 2.0 ** -6
 
 
-def _coordinate(coord: np.ndarray, err: np.ndarray, mode: str) -> tuple[np.ndarray, np.ndarray]:
-    """(u, v) and their bounds; 'proj' divides by w, widening the bound by the quotient's slopes."""
+def _coordinate(coord: np.ndarray, err: np.ndarray, mode: str, dims: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """(u, v) (or (u, v, w) for `dims` 3) and their bounds; 'proj' divides by the fourth component, widening
+    the bound by the quotient's slopes."""
     coord = np.asarray(coord, dtype=F32)
     err = np.asarray(err, dtype=F32)
     if mode != "proj":
-        return coord[:, :2], err[:, :2]
+        return coord[:, :dims], err[:, :dims]
     with np.errstate(all="ignore"):
         w = coord[:, 3:4]
-        uv = (coord[:, :2] / w).astype(F32)
+        uv = (coord[:, :dims] / w).astype(F32)
         d = np.abs(w) - err[:, 3:4]
-        e = np.where(d > 0, (err[:, :2] + np.abs(uv) * err[:, 3:4]) / d, np.inf) + 4 * ULP * np.abs(uv)
+        e = np.where(d > 0, (err[:, :dims] + np.abs(uv) * err[:, 3:4]) / d, np.inf) + 4 * ULP * np.abs(uv)
     return uv, e.astype(F32)
 
 
 def _deviation(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.abs(a.astype(np.float64) - b).max(axis=1).astype(F32)
+
+
+def point_bound(fetch: Callable[[list[np.ndarray]], np.ndarray], t: np.ndarray, e: np.ndarray,
+                reference: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A POINT read at texel coordinates `t` +- `e` (N, dims): where floor() may change along an axis, every
+    admissible texel (`fetch` of one index array per axis) bounds the read, which is ambiguous; more than
+    two texels along an axis leave it unbounded. (coordinate bound, own bound 0, ambiguity), each (N,)."""
+    n = t.shape[0]
+    lo, hi = _floor_index(np.floor(t - e)), _floor_index(np.floor(t + e))
+    err = np.zeros(n, dtype=F32)
+    idx = np.flatnonzero(np.any(lo != hi, axis=1))
+    if idx.size:
+        for corner in itertools.product((lo, hi), repeat=t.shape[1]):
+            tap = fetch([corner[k][idx, k] for k in range(t.shape[1])])
+            err[idx] = np.maximum(err[idx], _deviation(tap, reference[idx]))
+        wide = np.any(hi[idx] - lo[idx] > 1, axis=1)  # more than two texels within the bound
+        err[idx[wide]] = np.inf
+    return np.minimum(err, F32(1.0)), np.zeros(n, dtype=F32), err > 0
 
 
 def filter_bound(sampler: Sampler, level: int, uv: np.ndarray, e_uv: np.ndarray, linear: bool,
@@ -63,18 +85,7 @@ def filter_bound(sampler: Sampler, level: int, uv: np.ndarray, e_uv: np.ndarray,
         e = e_uv * size + F32(4 * ULP) * np.abs(t)  # the other side's multiply, in texels
     n = uv.shape[0]
     if not linear:
-        lo, hi = _floor_index(np.floor(t - e)), _floor_index(np.floor(t + e))
-        choice = np.any(lo != hi, axis=1)
-        err = np.zeros(n, dtype=F32)
-        if choice.any():
-            idx = np.flatnonzero(choice)
-            for x in (lo[idx, 0], hi[idx, 0]):
-                for y in (lo[idx, 1], hi[idx, 1]):
-                    tap = sampler._fetch(lv, [x], [y])[0]
-                    err[idx] = np.maximum(err[idx], _deviation(tap, reference[idx]))
-            wide = np.any(hi[idx] - lo[idx] > 1, axis=1)  # more than two texels within the bound
-            err[idx[wide]] = np.inf
-        return np.minimum(err, F32(1.0)), np.zeros(n, dtype=F32), err > 0
+        return point_bound(lambda xy: sampler._fetch(lv, [xy[0]], [xy[1]])[0], t, e, reference)
     s = t - F32(0.5)
     x0, y0 = _floor_index(np.floor(s[:, 0])), _floor_index(np.floor(s[:, 1]))
     t00, t10, t01, t11 = sampler._fetch(lv, [x0, x0 + 1, x0, x0 + 1], [y0, y0, y0 + 1, y0 + 1])
@@ -91,13 +102,18 @@ def filter_bound(sampler: Sampler, level: int, uv: np.ndarray, e_uv: np.ndarray,
     return np.minimum(err, F32(1.0)).astype(F32), own.astype(F32), np.zeros(n, dtype=bool)
 
 
+FilterBound = Callable[[Sampler, int, np.ndarray, np.ndarray, bool, np.ndarray],
+                      tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
 def lod_bound(sampler: Sampler, uv: np.ndarray, e_uv: np.ndarray, quads: bool) -> np.ndarray:
     """The bound of lambda (N,): the quad derivatives' lengths move by at most the coordinates' bounds."""
     n = uv.shape[0]
     if not quads or n % 4:
         return np.zeros(n, dtype=F32)
-    size = np.array([sampler.levels[0].width, sampler.levels[0].height], dtype=np.float64)
-    q, qe = uv.reshape(-1, 4, 2).astype(np.float64), e_uv.reshape(-1, 4, 2).astype(np.float64)
+    size = sampler.extent(0)
+    dims = sampler.DIMS
+    q, qe = uv.reshape(-1, 4, dims).astype(np.float64), e_uv.reshape(-1, 4, dims).astype(np.float64)
 
     def rho2(sign: float) -> np.ndarray:
         out = np.zeros(q.shape[0])
@@ -116,20 +132,21 @@ def lod_bound(sampler: Sampler, uv: np.ndarray, e_uv: np.ndarray, quads: bool) -
     return np.repeat(e, 4)
 
 
-def sample_bounded(sampler: Sampler, coord: np.ndarray, coord_err: np.ndarray, mode: str,
-                   quads: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def sample_bounded(sampler: Sampler, coord: np.ndarray, coord_err: np.ndarray, mode: str, quads: bool,
+                   filter_fn: FilterBound = filter_bound) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The reference sample (N, 4); the bound (N,) the coordinate's error causes (ambiguous choices
-    included); the filter's own bound (N,); the invocations with more than one admissible choice (N,)."""
+    included); the filter's own bound (N,); the invocations with more than one admissible choice (N,).
+    `filter_fn` bounds one level's filter (`filter_bound` for 2D samplers)."""
     value = sampler.sample(coord, mode, quads)
     n = value.shape[0]
     zero = np.zeros(n, dtype=F32)
     if not sampler.levels:
         return value, zero, zero, np.zeros(n, dtype=bool)
-    uv, e_uv = _coordinate(coord, coord_err, mode)
+    uv, e_uv = _coordinate(coord, coord_err, mode, sampler.DIMS)
     st = sampler.state
     if not sampler.needs_derivatives:
         level = min(st.max_mip_level, len(sampler.levels) - 1)
-        return (value, *filter_bound(sampler, level, uv, e_uv, st.min_filter != TEXF["POINT"], value))
+        return (value, *filter_fn(sampler, level, uv, e_uv, st.min_filter != TEXF["POINT"], value))
     coord = np.asarray(coord, dtype=F32)
     if mode == "lod":
         lam = coord[:, 3].astype(F32) + F32(st.mip_lod_bias)
@@ -150,9 +167,9 @@ def sample_bounded(sampler: Sampler, coord: np.ndarray, coord_err: np.ndarray, m
             if sel.size == 0:
                 continue
             uv_s, e_s, ref = np.take(uv, sel, axis=0), np.take(e_uv, sel, axis=0), value[sel]
-            e_f, o_f, a_f = filter_bound(sampler, int(lv), uv_s, e_s, kind, ref)
+            e_f, o_f, a_f = filter_fn(sampler, int(lv), uv_s, e_s, kind, ref)
             if frac is not None and lv + 1 < len(sampler.levels):
-                e_next, o_next, a_next = filter_bound(sampler, int(lv) + 1, uv_s, e_s, kind, ref)
+                e_next, o_next, a_next = filter_fn(sampler, int(lv) + 1, uv_s, e_s, kind, ref)
                 e_f, a_f = np.maximum(e_f, e_next), a_f | a_next
                 o_f = np.maximum(o_f, o_next) + F32(MIP_LERP_LSB + WEIGHT_STEP)
             err[sel], own[sel], amb[sel] = e_f, o_f, a_f

@@ -84,6 +84,21 @@ def as_cube(image: TextureImage, what: str, sampler: str, span: Span | None, dia
     return TextureImage([np.stack([level] * 6) for level in flat.levels], "cube")
 
 
+def as_volume(image: TextureImage, what: str, sampler: str, span: Span | None, diag: Diagnostics) -> TextureImage:
+    """The image a volume sampler reads: a volume with the mip levels its file stores (a chain built slice by
+    slice keeps the depth, which is no volume level, and is dropped); a 2D image (or a cube map's +X face) as a
+    volume one slice deep, with a warning, since D3D9 would not bind it to a volume sampler."""
+    if image.kind == "volume":
+        levels = [image.levels[0]]
+        for level in image.levels[1:]:
+            if level.shape[0] != max(1, levels[0].shape[0] >> len(levels)):
+                break
+            levels.append(level)
+        return TextureImage(levels, "volume")
+    diag.warn(f"{what} is not a volume texture; volume sampler '{sampler}' reads it as one slice", span)
+    return TextureImage([level[None] for level in first_layer(image).levels], "volume")
+
+
 def placeholder_texels() -> np.ndarray:
     """The image a texture without one reads: PLACEHOLDER_SIZE^2 texels of a magenta and black checker
     (magenta where row + column is even), the top-left texel white and the top-right green, so flips and
@@ -319,14 +334,13 @@ def resolve_textures(effect: Effect, pass_: Pass, user_textures: Mapping[str, st
     `user_textures` maps texture names, sampler names or sampler indices ("0", see `sampler_indices`) to
     image files; a name wins over an index. `uniforms_for(program)` supplies the uniforms a texture shader
     reads (None: it reads none); a mip chain is built only for textures a sampler reads with a MipFilter other
-    than NONE. A cube sampler reads a cube map; a 2D sampler given a cube map or volume reads its first face
-    or slice, with a warning.
+    than NONE. A cube sampler reads a cube map, a volume sampler a volume; a 2D sampler given a cube map or
+    volume reads its first face or slice, with a warning.
     """
     user = dict(user_textures or {})
     diag = diagnostics or Diagnostics()
     indices = sampler_indices(effect, pass_)
-    cube_samplers = {v.name for p in (pass_.vertex, pass_.fragment) if p is not None for v in p.samplers
-                     if v.type.base == "samplerCUBE"}
+    kinds = {v.name: v.type.base for p in (pass_.vertex, pass_.fragment) if p is not None for v in p.samplers}
     bound: dict[str, BoundSampler] = {}
     for var_name, binding in pass_.samplers.items():
         mips = binding.state.mip_filter != TEXF_NONE
@@ -340,8 +354,10 @@ def resolve_textures(effect: Effect, pass_: Pass, user_textures: Mapping[str, st
         else:
             image = texture_image(effect, binding.texture, {}, mips, uniforms_for, diag)
             what = f"texture '{binding.texture}'"
-        if var_name in cube_samplers:
+        if kinds.get(var_name) == "samplerCUBE":
             image = as_cube(image, what, var_name, binding.span, diag)
+        elif kinds.get(var_name) == "sampler3D":
+            image = as_volume(image, what, var_name, binding.span, diag)
         elif image.kind != "2d":
             layer = "face +X" if image.kind == "cube" else "slice 0"
             diag.warn(f"{what} is a {'cube map' if image.kind == 'cube' else 'volume texture'}; ffpipe samples "

@@ -62,7 +62,7 @@ def test_unassigned_textures_read_the_placeholder_and_strict_refuses(tmp_path):
     assert strict.returncode == 2 and "(an error under --strict)" in strict.stderr
 
 
-@pytest.mark.parametrize("name", ["dds_wall.fx", "cube_fallback.fx", "unassigned.fx"])
+@pytest.mark.parametrize("name", ["dds_wall.fx", "cube_fallback.fx", "unassigned.fx", "solid_marble.fx"])
 def test_asset_effects_verify(name):
     require_gl()
     effect = load(effects_dir() / name)

@@ -401,7 +401,7 @@ def test_derivatives_are_taken_per_quad_row_and_column():
 
 @pytest.mark.parametrize(("call", "message"), [
     ("texCUBEgrad(S, p.xyz, p.xyz, p.xyz)", "'texCUBEgrad': sampling with explicit gradients is not supported"),
-    ("tex3D(S, p.xyz)", "'tex3D': volume textures are not supported"),
+    ("tex3Dgrad(S, p.xyz, p.xyz, p.xyz)", "'tex3Dgrad': sampling with explicit gradients is not supported"),
     ("tex2Dgrad(S, p.xy, p.xy, p.xy)", "'tex2Dgrad': sampling with explicit gradients is not supported"),
     ("isnan(p)", "'isnan': isnan is not supported"),
     ("ddx(p)", "'ddx' is only available in a pixel shader"),
@@ -452,7 +452,7 @@ def test_static_globals_may_be_computed_and_written():
     assert "cannot assign to constant 'K'" in error(effect_with("static const float K = 2;", "    K = 3;"))
 
 
-def test_cube_reads_type_check_and_a_volume_technique_falls_back():
+def test_cube_and_volume_reads_type_check():
     text = (
         "textureCUBE Env < string ResourceName = \"sky.dds\"; >;\n"
         "samplerCUBE EnvSampler = sampler_state { Texture = <Env>; };\n"
@@ -465,10 +465,22 @@ def test_cube_reads_type_check_and_a_volume_technique_falls_back():
         "technique Fallback { pass P { PixelShader = compile ps_2_0 plain_ps(); } }\n")
     effect = parse(text)
     reflective, volume, fallback = effect.techniques
-    assert reflective.error is None and fallback.error is None
+    assert reflective.error is None and fallback.error is None and volume.error is None
     (read,) = [s for s in reflective.passes[0].fragment.samplers]
     assert (read.name, str(read.type)) == ("EnvSampler", "samplerCUBE")
-    assert volume.error.render().startswith("t.fx:6:57: error: 'tex3D': volume textures are not supported")
+    assert str(volume.passes[0].fragment.samplers[0].type) == "sampler3D"
+    # tex3D takes (u, v, w), tex3Dproj/bias/lod a float4; a volume read of a 2D sampler is an error
+    wrong = parse(text.replace("tex3D(Vol, r)", "tex3D(Vol, r.xy)")).techniques[1].error
+    assert wrong.render().startswith("t.fx:6:68: error: the coordinate of 'tex3D' must be float3, got float2")
+    wrong = parse(text.replace("tex3D(Vol, r)", "tex3Dproj(Vol, r)")).techniques[1].error
+    assert "the coordinate of 'tex3Dproj' must be float4, got float3" in wrong.render()
+    wrong = parse(text.replace("tex3D(Vol, r)", "tex3D(EnvSampler, r)")).techniques[1].error
+    assert wrong.render().startswith("t.fx:6:63: error: 'tex3D' reads a sampler3D, but 'EnvSampler' is a samplerCUBE")
+    wrong = parse(text.replace("tex3D(Vol, r)", "tex2D(Vol, r.xy)")).techniques[1].error
+    assert wrong.render().startswith("t.fx:6:63: error: 'tex2D' reads a sampler2D, but 'Vol' is a sampler3D")
+    # an untyped `sampler` read by tex3D is a volume sampler
+    untyped = parse(text.replace("tex3D(Vol, r)", "tex3Dlod(Any, r.xyzz)")).techniques[1]
+    assert untyped.error is None and str(untyped.passes[0].fragment.samplers[0].type) == "sampler3D"
     # a 2D read of a cube sampler, and a cube read of a 2D one, are errors at the sampler argument
     wrong = parse(text.replace("texCUBE(EnvSampler, r)", "tex2D(EnvSampler, r.xy)")).techniques[0].error
     assert wrong.render().startswith("t.fx:4:64: error: 'tex2D' reads a sampler2D, but 'EnvSampler' is a samplerCUBE")

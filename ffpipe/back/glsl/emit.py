@@ -281,7 +281,10 @@ class _StageEmitter:
         for s in self.p.samplers:
             name = self.names.bind(s, self.sampler_names[s.name])
             if id(s) in self.read:
-                samplers.append({"type": conventions.glsl_type(s.type), "name": name, "source": s.name})
+                glsl = conventions.glsl_type(s.type)
+                if self.target.es and glsl == "sampler3D":  # GLSL ES gives sampler3D no default precision
+                    glsl = "highp sampler3D"
+                samplers.append({"type": glsl, "name": name, "source": s.name})
                 self.stage.samplers[name] = s.name
         return uniforms, samplers
 

@@ -284,8 +284,8 @@ class ExprPrinter:
     def _sample(self, e: Sample) -> str:  # type: ignore[override]
         s = self._ref(Ref(e.sampler))
         coord = self(e.coord)
-        if e.sampler.type.base == "samplerCUBE":
-            return self._sample_cube(s, coord, e.mode)
+        if e.sampler.type.base in ("samplerCUBE", "sampler3D"):
+            return self._sample_3d(s, coord, e.mode)
         if e.mode == "plain":
             return f"texture({s}, {strip_parens(coord)})"
         if e.mode == "proj":
@@ -296,9 +296,10 @@ class ExprPrinter:
             return f"textureLod({s}, {coord}.xy, {coord}.w)"
         raise FfpipeError(f"unknown sample mode '{e.mode}'")
 
-    def _sample_cube(self, s: str, coord: str, mode: str) -> str:
-        """A cube map read: GL picks the face and its (s, t) by D3D9's rules, so the direction passes as is
-        (GLSL has no projective cube read: the direction is divided by w first)."""
+    def _sample_3d(self, s: str, coord: str, mode: str) -> str:
+        """A cube map or volume read. GL picks a cube face and its (s, t) by D3D9's rules, so the direction
+        passes as is (GLSL has no projective cube read: the direction is divided by w first); a volume's
+        (u, v, w) are GL's (s, t, r), slice 0 at w = 0."""
         if mode == "plain":
             return f"texture({s}, {strip_parens(coord)})"
         if mode == "proj":
@@ -308,3 +309,4 @@ class ExprPrinter:
         if mode in ("bias", "lod"):
             return f"textureLod({s}, {coord}.xyz, {coord}.w)"
         raise FfpipeError(f"unknown sample mode '{mode}'")
+

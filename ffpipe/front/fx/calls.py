@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from ...diagnostics import EffectError, Span, suggest
 from ...ir.nodes import FRAGMENT, LOCAL, SAMPLER, Assign, Call, Const, Ref, Var
-from ...ir.types import BOOL, SAMPLERCUBE
+from ...ir.types import BOOL, SAMPLER3D, SAMPLERCUBE
 from . import ast
 from .ast_queries import always_returns, assigned_names, needs_return_flag
 from .context import InlineFrame, Scope
@@ -16,6 +16,7 @@ from .intrinsics import (
     REFUSED,
     SAMPLE_FUNCTIONS,
     TEX1D_FUNCTIONS,
+    VOLUME_FUNCTIONS,
     CallSite,
     known_functions,
     lower_intrinsic,
@@ -36,7 +37,7 @@ class CallLowerer(StatementLowerer):
         site = CallSite(node.func, node.span, [a.span for a in node.args], self.diagnostics)
         if node.func in REFUSED:
             raise EffectError(f"'{node.func}': {REFUSED[node.func]}", node.span)
-        if node.func in SAMPLE_FUNCTIONS or node.func in TEX1D_FUNCTIONS or node.func in CUBE_FUNCTIONS:
+        if node.func in (*SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS, *CUBE_FUNCTIONS, *VOLUME_FUNCTIONS):
             site.arity(node.args, 2)
             sampler = self._sampler_arg(node, scope, ctx)
             if not (isinstance(sampler, Ref) and sampler.var.kind == SAMPLER):
@@ -61,11 +62,13 @@ class CallLowerer(StatementLowerer):
         return result
 
     def _sampler_arg(self, node: ast.CallExpr, scope: Scope, ctx: InlineFrame | None) -> Value | None:
-        """The sampler a texture read names; an untyped global `sampler` read by texCUBE is a cube sampler."""
+        """The sampler a texture read names; an untyped global `sampler` read by texCUBE is a cube sampler, by
+        tex3D a volume sampler."""
         arg = node.args[0]
-        if (node.func in CUBE_FUNCTIONS and isinstance(arg, ast.Name) and arg.name in self.env.untyped_samplers
+        t = SAMPLERCUBE if node.func in CUBE_FUNCTIONS else SAMPLER3D if node.func in VOLUME_FUNCTIONS else None
+        if (t is not None and isinstance(arg, ast.Name) and arg.name in self.env.untyped_samplers
                 and scope.lookup(arg.name) is None):
-            return Ref(self._builder(arg.span).sampler(arg.name, arg.span, SAMPLERCUBE))
+            return Ref(self._builder(arg.span).sampler(arg.name, arg.span, t))
         return self.expr(arg, scope, ctx)
 
     def _out_intrinsic(self, node: ast.CallExpr, site: CallSite, scope: Scope, ctx: InlineFrame | None) -> Value | None:

@@ -190,8 +190,6 @@ class ExpressionLowerer(LowererBase, ABC):
             if self.b is None:
                 raise EffectError(f"'{node.name}' is a sampler, not a constant", node.span)
             t = env.sampler_types.get(node.name, SAMPLER2D)
-            if t.base == "sampler3D":
-                raise EffectError(f"'{node.name}' is a sampler3D: volume textures are not supported", node.span)
             return Ref(self.b.sampler(node.name, node.span, t))
         if node.name in env.textures:
             raise EffectError(f"'{node.name}' is a texture; read it through a sampler with tex2D", node.span)

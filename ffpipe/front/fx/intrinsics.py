@@ -28,6 +28,9 @@ from .conversions import binary, check_numeric, convert, match_shapes, unary, wi
 
 SAMPLE_FUNCTIONS = {"tex2D": "plain", "tex2Dproj": "proj", "tex2Dbias": "bias", "tex2Dlod": "lod"}
 CUBE_FUNCTIONS = {"texCUBE": "plain", "texCUBEproj": "proj", "texCUBEbias": "bias", "texCUBElod": "lod"}
+VOLUME_FUNCTIONS = {"tex3D": "plain", "tex3Dproj": "proj", "tex3Dbias": "bias", "tex3Dlod": "lod"}
+# The sampler type each family of texture reads takes, and its functions' modes.
+SAMPLE_FAMILIES = {"sampler": SAMPLE_FUNCTIONS, "samplerCUBE": CUBE_FUNCTIONS, "sampler3D": VOLUME_FUNCTIONS}
 
 
 class CallSite:
@@ -179,7 +182,7 @@ CHECKERS: dict[str, Callable[[CallSite, list[Expr]], Expr]] = {
 
 
 def known_functions() -> list[str]:
-    return [*CHECKERS, *SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS, *CUBE_FUNCTIONS]
+    return [*CHECKERS, *SAMPLE_FUNCTIONS, *TEX1D_FUNCTIONS, *CUBE_FUNCTIONS, *VOLUME_FUNCTIONS]
 
 
 def lower_intrinsic(site: CallSite, args: list[Expr]) -> Expr | None:
@@ -190,16 +193,15 @@ def lower_intrinsic(site: CallSite, args: list[Expr]) -> Expr | None:
 
 def lower_sample(site: CallSite, sampler: Var, coord: Expr) -> Sample:
     """tex2D & co.: plain takes float2 (a longer vector is truncated, as HLSL does), the others float4;
-    texCUBE & co. likewise with a float3 direction for plain."""
-    cube = site.name in CUBE_FUNCTIONS
-    want = "samplerCUBE" if cube else "sampler"
+    texCUBE & co. and tex3D & co. likewise with a float3 direction / (u, v, w) for plain."""
+    want = next(base for base, family in SAMPLE_FAMILIES.items() if site.name in family)
     if sampler.type.base != want:
         raise EffectError(f"'{site.name}' reads a {Type(want)}, but '{sampler.name}' is a {sampler.type}",
                           site.arg_spans[0])
-    mode = (CUBE_FUNCTIONS if cube else SAMPLE_FUNCTIONS)[site.name]
+    mode = SAMPLE_FAMILIES[want][site.name]
     check_numeric(coord, site.arg_spans[1], f"the coordinate of '{site.name}'")
     coord = with_base(coord, "float")
-    need = (3 if cube else 2) if mode == "plain" else 4
+    need = (2 if want == "sampler" else 3) if mode == "plain" else 4
     if not coord.type.is_vector or coord.type.size < need:
         raise EffectError(
             f"the coordinate of '{site.name}' must be float{need}, got {coord.type}", site.arg_spans[1]
@@ -369,8 +371,7 @@ TEX1D_FUNCTIONS = ("tex1D", "tex1Dproj", "tex1Dbias", "tex1Dlod")
 # HLSL functions ffpipe does not lower, each named with the reason at its call.
 REFUSED = {
     "texCUBEgrad": "sampling with explicit gradients is not supported (use texCUBE or texCUBElod)",
-    **{f: "volume textures are not supported (2D textures only)" for f in
-       ("tex3D", "tex3Dproj", "tex3Dbias", "tex3Dlod", "tex3Dgrad")},
+    "tex3Dgrad": "sampling with explicit gradients is not supported (use tex3D or tex3Dlod)",
     "tex2Dgrad": "sampling with explicit gradients is not supported (use tex2D or tex2Dlod)",
     "tex1Dgrad": "sampling with explicit gradients is not supported (use tex1D or tex1Dlod)",
     "noise": "noise is available only to texture shaders compiled for tx_1_0, which ffpipe does not emulate",
