@@ -1,5 +1,6 @@
-"""Volume reads: texels and trilinear weights worked by hand on a 2x2x2 volume, each address mode on w on both
-back ends, and the bounded interpreter's ambiguity on a slice edge."""
+"""Volume reads: texels and trilinear weights worked by hand on a 2x2x2 volume, each address mode on w and a
+stored level on both back ends, the level of detail's w term, a mipmapped frame against the GPU, and the
+bounded interpreter's ambiguity on a slice edge."""
 
 from __future__ import annotations
 
@@ -133,3 +134,33 @@ def test_lod_reads_a_stored_volume_level_on_both_back_ends(backend, tmp_path):
         effect = parse_text(text % level, "mips.fx")
         options = api.RenderOptions(mesh="quad", size=(4, 4), textures={"S": str(path)})
         assert api.render(effect, options, backend)[2, 2].tolist() == texel, level
+
+
+def test_mipmapped_volume_frame_verifies_against_the_gpu(tmp_path):
+    """A frame where only w changes fast across the screen (about 2.9 texels of the 8 slices per pixel, so
+    lambda ~ log2(2.9) ~ 1.5 picks levels 1 and 2 from the w derivative alone) with trilinear filtering over
+    a 4-level volume of random texels: GPU and interpreter agree within the derived bounds."""
+    require_gl()
+    rng = np.random.default_rng(1)
+    words: list[int] = []
+    for level in range(4):
+        n = 8 >> level
+        rgb = rng.integers(0, 256, size=(n, n, n, 3)).astype(np.uint32)
+        words += [int(w) for w in (0xFF << 24 | rgb[..., 0] << 16 | rgb[..., 1] << 8 | rgb[..., 2]).reshape(-1)]
+    path = tmp_path / "noise.dds"
+    path.write_bytes(K.dds(8, 8, K.texels32(*words), fmt=K.A8R8G8B8, caps2=K.VOLUME, depth=8, mips=4))
+    effect = parse_text("""
+float4x4 WorldViewProj : WorldViewProjection;
+texture V;
+sampler3D S = sampler_state { Texture = <V>; MinFilter = Linear; MagFilter = Linear; MipFilter = Linear; };
+struct O { float4 p : POSITION; float3 t : TEXCOORD0; };
+O vs(float4 p : POSITION)
+{
+    O o; o.p = mul(p, WorldViewProj); o.t = float3(0.3 * p.x, 0.2 * p.y, 23.3 * p.x + 11.9 * p.y + 3.1 * p.z);
+    return o;
+}
+float4 ps(float3 t : TEXCOORD0) : COLOR { return tex3D(S, t); }
+technique T { pass P { VertexShader = compile vs_2_0 vs(); PixelShader = compile ps_2_0 ps(); } }
+""", "noise.fx")
+    (result,) = api.verify(effect, api.RenderOptions(size=(128, 128), textures={"S": str(path)}))
+    assert result.comparison.verdict == "pass", result.comparison.reasons
