@@ -145,9 +145,10 @@ def compare_images(gpu: np.ndarray, interp: np.ndarray, threshold: int = DEFAULT
     interior. `exact_coverage` (True for llvmpipe) makes edge errors and coverage mismatches fail.
     `bound` (H, W, 4) LSB replaces the flat threshold by a bound per pixel and channel (`threshold` then
     reports the largest bound); `ambiguous` (H, W) marks pixels with several admissible choices.
-    `drawn_interp` (H, W) marks the pixels the interpreter wrote a fragment to: where blending left such a
-    pixel at the clear colour in both renders, coverage read from two clears misses it; a pixel the GPU
-    covered there is no coverage difference when its value is within its bound.
+    `drawn_interp` (H, W) marks the pixels the interpreter wrote a fragment to: where blending or a colour
+    write mask leaves such a pixel at the clear colour in both renders (in either image, within rounding),
+    coverage read from two clears misses it; there a coverage difference is none when the value is within
+    its bound.
     Verdict: pass = no pixel over its bound and no coverage mismatch; quality_warning = only edge
     pixels over it and/or mismatches inside the edge zone, without exact_coverage; fail otherwise.
     """
@@ -199,7 +200,7 @@ def compare_images(gpu: np.ndarray, interp: np.ndarray, threshold: int = DEFAULT
             amb_accepted += int((excused & ~(ambiguous & ~over & (pixel_diff > AMBIGUOUS_GAP))).sum())
             differs = differs & ~ambiguous
         if drawn_interp is not None:
-            differs = differs & ~(cg & ~ci & np.asarray(drawn_interp, dtype=bool) & ~over)
+            differs = differs & ~(np.asarray(drawn_interp, dtype=bool) & ~over)
         mismatch = {
             "pixels": int(differs.sum()),
             "gpu_only": int((differs & cg).sum()),

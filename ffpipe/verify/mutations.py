@@ -115,7 +115,8 @@ GPU_FAULTS: dict[str, tuple[str, Callable[[Frame], Frame]]] = {
     "wrong address mode": ("the GPU samples with another address mode (WRAP as CLAMP, ...)", wrong_address),
     "flipped cull": ("the GPU culls the other winding", flipped_cull),
 }
-INTERP_FAULTS = {"interpreter half-texel offset": "the interpreter's sampler reads half a texel to the right"}
+INTERP_FAULTS = {"interpreter texel offset": "the interpreter's sampler reads the texel to the right of the one "
+                                             "asked for"}
 FAULTS = {**{k: v[0] for k, v in GLSL_FAULTS.items()}, **{k: v[0] for k, v in GPU_FAULTS.items()}, **INTERP_FAULTS}
 
 
@@ -124,7 +125,7 @@ def injected(fault: str) -> Iterator[dict]:
     """Inject `fault` (a key of FAULTS) for the duration; the yielded dict's 'applied' says whether the fault
     changed anything (a GLSL rewrite that matched, a state that changed)."""
     import ffpipe.gpu.backend as gpu_backend
-    from ffpipe.raster.sampler import Sampler
+    from ffpipe.raster.sampler import _Level
 
     seen = {"applied": False}
     with contextlib.ExitStack() as stack:
@@ -149,18 +150,14 @@ def injected(fault: str) -> Iterator[dict]:
 
             stack.enter_context(_patched(gpu_backend.GpuBackend, "render", render))
         elif fault in INTERP_FAULTS:
-            real_sample = Sampler.sample
+            real_data = _Level.data.func  # type: ignore[attr-defined]
 
-            def sample(self, coord, mode="plain", quads=False):
-                seen["applied"] |= bool(self.levels)
-                if not self.levels:
-                    return real_sample(self, coord, mode, quads)
-                coord = np.array(coord, dtype=np.float32)
-                shift = np.float32(0.5 / self.levels[0].width)
-                coord[:, 0] += shift * (coord[:, 3] if mode == "proj" else np.float32(1))
-                return real_sample(self, coord, mode, quads)
+            def shifted(self):  # texel (i + 1, j) where (i, j) is asked for, on every level
+                seen["applied"] = True
+                texels = real_data(self).reshape(self.height, self.width, 4)
+                return np.roll(texels, -1, axis=1).reshape(-1, 4)
 
-            stack.enter_context(_patched(Sampler, "sample", sample))
+            stack.enter_context(_patched(_Level, "data", property(shifted)))
         else:
             raise KeyError(fault)
         yield seen

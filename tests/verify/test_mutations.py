@@ -43,7 +43,7 @@ def test_every_fault_is_caught_on_velvet():
     require_gl()
     outcomes = _outcomes(load(effects_dir() / "velvet.fx"), technique="SteelVelvet")
     for fault in ("dropped x4/x2", "swapped argument", "half-texel offset", "wrong address mode", "flipped cull",
-                  "interpreter half-texel offset"):
+                  "interpreter texel offset"):
         assert outcomes[fault] == "caught", (fault, outcomes)
     assert outcomes["missing clamp"] == "invisible"  # the framebuffer clamps the x4 result anyway
 

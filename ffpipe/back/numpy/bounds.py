@@ -39,6 +39,7 @@ from .values import align, cast, clamp_index, dtype_of, materialise, rank_of, ze
 F32 = np.float32
 INF = F32(np.inf)
 NO_LABEL = -1
+AMPLIFIES = 1.01  # a statement is named as an amplifier when it multiplies an error by more than this
 
 # Rounding allowance of the other back end per operation: (relative to the result, relative to the
 # operands' magnitude, absolute). Sums may be fused with a product (the product is then not rounded:
@@ -110,7 +111,7 @@ def combine(shape: tuple[int, ...], label: int, terms: list[tuple[np.ndarray, Bo
         wins = c > best
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             g = np.where(op.e > 0, c / op.e, 1.0).astype(F32)
-        amplifies = wins & (g > op.gain) & (g > 1.0)
+        amplifies = wins & (g > op.gain) & (g > AMPLIFIES)
         src = np.where(wins, op.src, src)
         amp = np.where(amplifies, label, np.where(wins, op.amp, amp))
         gain = np.where(amplifies, g, np.where(wins, op.gain, gain))
