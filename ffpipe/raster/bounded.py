@@ -8,8 +8,8 @@ its bound (label numbers into `labels`).
 
 Inputs of the error model (documented in docs/verification.md):
 - vertex attributes and uniforms are exact; every IR operation adds its rounding allowance (bounds.py);
-- interpolation: each varying's bound at a vertex, plus `INTERP_REL` of its magnitude, is interpolated
-  with the same weights as the value (so the allowance is relative to the corners, not to the result);
+- interpolation: each varying's bound at a vertex is interpolated with the same weights as the value, plus
+  `INTERP_REL` of the primitive's largest corner magnitude (relative to the corners, not to the result);
 - texture reads: sampler_bounds.py;
 - the stored colour: clamped, then `floor(255 e) + 1` LSB (the +1 is the 8-bit rounding); blending reads
   the stored bytes with their bounds and adds `BLEND_LSB` for fixed-point blend arithmetic.
@@ -131,6 +131,11 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
         bounded_inputs = {}
         for sem, col, shape in layout:
             e = np.abs(inputs[f"bound {sem}"]).astype(F32)
+            # The other side's interpolation rounds relative to the primitive's largest corner, wherever
+            # the pixel lies (a value interpolated to about 0 between corners 0 and 1 may come out -1e-9).
+            width = _width(shape)
+            corners = np.abs(raster.planes.corners[:, col:col + width][:, :, tri]).max(axis=0).T
+            e = e + (F32(INTERP_REL) * corners).reshape(e.shape)
             # A varying that is not finite at a corner leaves no finite bound (interpolation orders differ).
             e = np.where(np.isfinite(e) & np.isfinite(inputs[sem]), e, np.inf).astype(F32)
             if sem in sprite_inputs:  # point-sprite coordinates: computed from the pixel, as exact as VPOS
@@ -163,20 +168,20 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
 
 
 def _error_columns(outputs: dict[str, Bounded], layout, labels: Labels) -> tuple[np.ndarray, np.ndarray]:
-    """(V, K) bounds beside the varying table: each field's bound at the vertex plus `INTERP_REL` of its
-    magnitude; and each column's provenance label, that of its worst vertex (or its interpolation)."""
+    """(V, K) bounds beside the varying table: each field's bound at the vertex (inf where the value is not
+    finite); and each column's provenance label, that of its worst vertex (or its interpolation)."""
     errors, column_src = [], []
     for sem, _, _ in layout:
         b = outputs[sem]
         n = b.v.shape[0]
         e = np.broadcast_to(b.e, b.v.shape).reshape(n, -1).astype(np.float64)
         mag = np.abs(b.v.astype(np.float64)).reshape(n, -1)
-        errors.append(np.where(np.isfinite(mag), e + INTERP_REL * mag, np.inf))
+        errors.append(np.where(np.isfinite(mag), e, np.inf))
         src = np.broadcast_to(b.src, b.v.shape).reshape(n, -1)
         interp_label = labels.add(f"the interpolation of {sem}")
         worst = np.argmax(e, axis=0) if n else np.zeros(e.shape[1], dtype=np.intp)
         for c in range(e.shape[1]):
-            carried = n and e[worst[c], c] > INTERP_REL * mag[worst[c], c]
+            carried = n and e[worst[c], c] > INTERP_REL * np.abs(mag[:, c]).max()
             column_src.append(int(src[worst[c], c]) if carried else interp_label)
     n = next(iter(outputs.values())).v.shape[0] if outputs else 0
     table = np.concatenate(errors, axis=1).astype(F32) if errors else np.zeros((n, 0), dtype=F32)

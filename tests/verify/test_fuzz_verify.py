@@ -16,6 +16,7 @@ REGRESSION_SEEDS = [
     728,  # minification at lambda = 0.001 with MinFilter LINEAR, MagFilter POINT: either filter admissible
     749,  # NaN varyings from a 1e30 constant (interpolated 0 * inf)
     1664,  # RevSubtract blending and a colour write mask leave the GPU's pixel at the probe clear colour
+    2258,  # frac(u) of a u interpolated to -1e-9 between corners 0 and 1: the allowance follows the corners
     1133,  # alpha test on its threshold: the fragment may or may not be discarded, so coverage differs
 ]
 
