@@ -360,8 +360,8 @@ def resolve_textures(effect: Effect, pass_: Pass, user_textures: Mapping[str, st
             image = as_volume(image, what, var_name, binding.span, diag)
         elif image.kind != "2d":
             layer = "face +X" if image.kind == "cube" else "slice 0"
-            diag.warn(f"{what} is a {'cube map' if image.kind == 'cube' else 'volume texture'}; ffpipe samples "
-                      f"2D textures only, so sampler '{var_name}' reads its {layer}", binding.span)
+            diag.warn(f"{what} is a {'cube map' if image.kind == 'cube' else 'volume texture'}; 2D sampler "
+                      f"'{var_name}' reads its {layer}", binding.span)
             image = first_layer(image)
         bound[var_name] = BoundSampler(image, binding.state)
     return bound

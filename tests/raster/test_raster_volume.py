@@ -164,3 +164,16 @@ technique T { pass P { VertexShader = compile vs_2_0 vs(); PixelShader = compile
 """, "noise.fx")
     (result,) = api.verify(effect, api.RenderOptions(size=(128, 128), textures={"S": str(path)}))
     assert result.comparison.verdict == "pass", result.comparison.reasons
+
+
+
+@pytest.mark.parametrize("backend", ["interp", "gpu"])
+def test_a_2d_image_bound_to_a_volume_sampler_is_read_as_one_slice(backend, tmp_path):
+    if backend == "gpu":
+        require_gl()
+    path = tmp_path / "flat.dds"
+    path.write_bytes(K.dds(1, 1, K.texels32(0xFF0A141E), fmt=K.A8R8G8B8))
+    effect = parse_text(EFFECT % "Clamp", "volume.fx")
+    # one 1x1 slice under CLAMP: every (u, v, w) reads its texel, A8R8G8B8 0xFF0A141E
+    options = api.RenderOptions(mesh="quad", size=(4, 4), sets={"Coord": "0.25,0.25,0.9"}, textures={"S": str(path)})
+    assert api.render(effect, options, backend)[2, 2].tolist() == [10, 20, 30, 255]

@@ -149,5 +149,4 @@ def test_a_cube_map_on_a_2d_sampler_reads_its_first_face_with_a_warning(tmp_path
     effect = load(tmp_path / "e.fx")
     diag = Diagnostics()
     assert _first_texel(effect, diag) == [0, 0, 0, 255]  # face +X: blue byte 0
-    assert "texture 'Base' is a cube map; ffpipe samples 2D textures only, so sampler 'ffp_stage0' reads its " \
-           "face +X" in diag.warnings[0]
+    assert "texture 'Base' is a cube map; 2D sampler 'ffp_stage0' reads its face +X" in diag.warnings[0]
