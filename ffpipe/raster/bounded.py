@@ -31,7 +31,15 @@ from .coverage import Quads
 from .cube import texture_sampler
 from .cube_bounds import bounded_texture_fn
 from .merge import DEPTH_TESTS, Target, _pick, _sorted_rounds, blend, to_bytes, unit
-from .pipeline import FRAGMENT_CHUNK_QUADS, _fragment_inputs, _rgba, _varying_table, _width
+from .pipeline import (
+    FRAGMENT_CHUNK_QUADS,
+    _fragment_inputs,
+    _rgba,
+    _varying_table,
+    _width,
+    flat_columns,
+    sprite_semantics,
+)
 from .points import point_sizes
 
 F32 = np.float32
@@ -106,11 +114,7 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
     wide = np.concatenate([table, errors], axis=1)
     # The error of field SEM sits in columns k.. as the field "bound SEM"; it is interpolated as the value is.
     wide_layout = [*layout, *((f"bound {sem}", k + col, shape) for sem, col, shape in layout)]
-    flat = np.zeros(k, dtype=bool)
-    if pass_.render.flat_shading:
-        for sem, col, shape in layout:
-            if sem.startswith("COLOR"):
-                flat[col:col + _width(shape)] = True
+    flat = flat_columns(layout, k, pass_.render)
     sizes = None
     if geometry.primitive == POINTS:
         psize = res.outputs.get("PSIZE0")
@@ -121,8 +125,7 @@ def _draw(frame: Frame, geometry: Geometry, draw: DrawPass, target: Target, bt: 
     helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
     fsamplers = {name: bounded_texture_fn(s, helpers) for name, s in samplers.items()}
     reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
-    sprite_inputs = [v.semantic for v in pass_.fragment.inputs
-                     if raster.sprites is not None and v.semantic and v.semantic.startswith("TEXCOORD")]
+    sprite_inputs = sprite_semantics(pass_.fragment, raster)
     frags = []
     for start in range(0, quads.count, FRAGMENT_CHUNK_QUADS):
         part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))

@@ -19,6 +19,7 @@ from ..diagnostics import UsageError
 from ..ffp.states import ENUMS
 from ..frame import POINTS, DrawPass, Frame, Geometry, half_pixel_offset
 from ..ir import nodes as ir
+from ..ir.module import RenderState
 from ..ir.rewrite import takes_derivatives
 from .assemble import Rasterized, rasterize_draw
 from .coverage import QUAD_DX, QUAD_DY, Quads, quad_pixels
@@ -98,11 +99,7 @@ class InterpBackend:
             missing = "vertex" if pass_.vertex is None else "fragment"
             raise UsageError(f"pass '{pass_.name}' has no {missing} program (run ffp.lower_pass first)")
         pos, varyings, layout, sizes = self._timed("vertex", _vertex_stage, frame, geometry, draw)
-        flat = np.zeros(varyings.shape[1], dtype=bool)
-        if pass_.render.flat_shading:  # D3D9 flat shading holds the colours (diffuse, specular) only
-            for sem, col, shape in layout:
-                if sem.startswith("COLOR"):
-                    flat[col:col + _width(shape)] = True
+        flat = flat_columns(layout, varyings.shape[1], pass_.render)
         raster = self._timed("raster", rasterize_draw, geometry, pass_.render, pos, varyings, frame.size, flat,
                              sizes)
         quads = raster.quads
@@ -112,8 +109,7 @@ class InterpBackend:
         helpers = any(s.needs_derivatives for s in samplers.values()) or takes_derivatives(pass_.fragment)
         fsamplers = {name: sample_fn(s, quads=helpers) for name, s in samplers.items()}
         reads_vpos = any(v.semantic == "VPOS0" for v in pass_.fragment.inputs)
-        sprite_inputs = [v.semantic for v in pass_.fragment.inputs
-                         if raster.sprites is not None and v.semantic and v.semantic.startswith("TEXCOORD")]
+        sprite_inputs = sprite_semantics(pass_.fragment, raster)
         fragments = []
         for start in range(0, quads.count, FRAGMENT_CHUNK_QUADS):
             part = Quads(*(a[start:start + FRAGMENT_CHUNK_QUADS] for a in (quads.tri, quads.x, quads.y, quads.mask)))
@@ -133,6 +129,24 @@ class InterpBackend:
         if fragments:
             pixel, prim, depth, color = (np.concatenate(column) for column in zip(*fragments, strict=True))
             self._timed("merge", merge, target, pixel, prim, depth, color, pass_.render)
+
+
+def flat_columns(layout: _Layout, columns: int, render: RenderState) -> np.ndarray:
+    """Which varying-table columns hold the provoking vertex's value: D3D9 flat shading holds the colours
+    (diffuse, specular) only."""
+    flat = np.zeros(columns, dtype=bool)
+    if render.flat_shading:
+        for sem, col, shape in layout:
+            if sem.startswith("COLOR"):
+                flat[col:col + _width(shape)] = True
+    return flat
+
+
+def sprite_semantics(fragment: ir.Program, raster: Rasterized) -> list[str]:
+    """The TEXCOORDn inputs that read point-sprite coordinates instead (none unless sprites are drawn)."""
+    if raster.sprites is None:
+        return []
+    return [v.semantic for v in fragment.inputs if v.semantic and v.semantic.startswith("TEXCOORD")]
 
 
 def _width(shape: tuple[int, ...]) -> int:
