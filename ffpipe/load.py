@@ -47,13 +47,8 @@ def lower_effect(effect: Effect, diag: Diagnostics) -> Effect:
     for technique in effect.techniques:
         if technique.error is not None:  # the front end found it invalid
             continue
-        # Each pass sits on the states the passes before it set (D3DX resets nothing between passes).
-        device = ffp.DEFAULT_DEVICE
         try:
-            for pass_ in technique.passes:
-                ffp.lower_pass(effect, pass_, diag, device)
-                validate.validate_pass(pass_)  # validates the vertex and fragment programs first
-                device = device.with_states(pass_.states)
+            ffp.lower_passes(effect, technique.passes, ffp.DEFAULT_DEVICE, diag)
         except EffectError as err:  # one invalid technique does not sink the file (D3DX ValidateTechnique)
             technique.error = err
     return effect.require_valid_techniques() if diag.strict else effect

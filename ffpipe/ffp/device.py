@@ -72,15 +72,20 @@ def _value_key(value: object) -> object:
 DEFAULT_DEVICE = DeviceState()
 
 
+def lower_passes(effect: Effect, passes: Iterable[Pass], device: DeviceState, diagnostics: Diagnostics) -> None:
+    """Lower and validate `passes` in place, in order, each on top of the device state the host gave and the
+    states the passes before it set (D3DX resets nothing between passes)."""
+    for pass_ in passes:
+        lower_pass(effect, pass_, diagnostics, device)
+        validate.validate_pass(pass_)  # validates the vertex and fragment programs first
+        device = device.with_states(pass_.states)
+
+
 def lower_technique(effect: Effect, technique: Technique, device: DeviceState, diagnostics: Diagnostics,
                     passes: Iterable[Pass] | None = None) -> list[Pass]:
-    """Lowered, validated copies of the technique's passes (or of `passes`, in that order), each on top of
-    the device state the host gave and the passes before it set. The effect's own passes are not changed."""
-    lowered = []
-    for pass_ in technique.passes if passes is None else passes:
-        copy = replace(pass_, states=dict(pass_.states), samplers={}, constants={})
-        lower_pass(effect, copy, diagnostics, device)
-        validate.validate_pass(copy)
-        lowered.append(copy)
-        device = device.with_states(pass_.states)
-    return lowered
+    """Lowered, validated copies of the technique's passes (or of `passes`, in that order), as
+    `lower_passes` lowers them. The effect's own passes are not changed."""
+    copies = [replace(p, states=dict(p.states), samplers={}, constants={})
+              for p in (technique.passes if passes is None else passes)]
+    lower_passes(effect, copies, device, diagnostics)
+    return copies
